@@ -60,6 +60,7 @@ struct HardRun {
   double cpu = 0, wall = 0, sim = 0;
   HardSphereCounters c;
   double skin = 0;
+  std::size_t bytes = 0;  // per particle
 };
 
 HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collisions,
@@ -85,6 +86,7 @@ HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collis
   r.c.predictions -= c0.predictions;
   r.c.elastic_collisions -= c0.elastic_collisions;
   r.skin = solver.skin();
+  r.bytes = solver.bytes_per_particle();
   return r;
 }
 
@@ -94,18 +96,22 @@ void print_hard(const char* what, double phi, const HardRun& r) {
   std::printf(
       "%-8s phi %.2f: %.3g collisions in %.3g s simulated, cpu %.2f s (wall %.2f s): "
       "%.3g collisions/s cpu (%.3g wall), %.3g events/s cpu; %.3g wall collisions, "
-      "%.3g neighbourhood moves, %.1f predictions per collision, skin %.3g d; "
-      "%.3g cpu s per simulated s\n",
+      "%.3g neighbourhood moves, %.1f predictions per collision, skin %.3g d, %zu bytes per "
+      "particle; %.3g cpu s per simulated s\n",
       what, phi, coll, r.sim, r.cpu, r.wall, coll / r.cpu, coll / r.wall, events / r.cpu,
       static_cast<double>(r.c.wall_collisions), static_cast<double>(r.c.neighborhood_moves),
-      static_cast<double>(r.c.predictions) / coll, r.skin / (2 * kGasRadius), r.cpu / r.sim);
+      static_cast<double>(r.c.predictions) / coll, r.skin / (2 * kGasRadius), r.bytes,
+      r.cpu / r.sim);
 }
 
 void throughput(std::uint64_t collisions) {
   for (double phi : {0.05, 0.15, 0.30}) {
     const Gas g = equilibrated(phi, 1.0);
     print_hard("elastic", phi, run_hard(g, elastic_table(), 0, collisions, 1.0, false));
-    print_hard("thesis", phi, run_hard(g, thesis_table(), 0, collisions / 4, 1.0, false));
+    // Thesis materials: two collisions per particle, over which the gas cools by ~6 %.
+    print_hard(
+        "thesis", phi,
+        run_hard(g, thesis_table(), 0, 2 * static_cast<std::uint64_t>(particles), 1.0, false));
   }
 }
 

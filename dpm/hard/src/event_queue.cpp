@@ -10,18 +10,6 @@ void EventQueue::reset(std::size_t n) {
   horizon_ = -INFINITY;
 }
 
-void EventQueue::fill(const double* times, double horizon) {
-  for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.who)] = -1;
-  heap_.clear();
-  horizon_ = horizon;
-  for (std::size_t i = 0; i < pos_.size(); ++i)
-    if (times[i] <= horizon) {
-      pos_[i] = static_cast<std::int32_t>(heap_.size());
-      heap_.push_back({times[i], static_cast<std::int32_t>(i)});
-    }
-  for (auto at = static_cast<std::int32_t>(heap_.size() / 2) - 1; at >= 0; --at) sift_down(at);
-}
-
 void EventQueue::sift_up(std::int32_t at) {
   const Entry e = heap_[static_cast<std::size_t>(at)];
   while (at > 0) {

@@ -91,17 +91,17 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
   double total = 0;
   for (const std::int32_t slot : step_touched_) {
     const auto i = static_cast<std::size_t>(slot);
-    if (step_collisions_[i] == 0) continue;
+    if (body_[i].step_collisions == 0) continue;
     const Vec3 x = position_now(static_cast<std::int32_t>(i)) - box_.lower;
     int c[3];
     for (int axis = 0; axis < 3; ++axis)
       c[axis] =
           std::clamp(static_cast<int>(x[axis] / extent[axis] * cells[axis]), 0, cells[axis] - 1);
     const std::size_t r = (static_cast<std::size_t>(c[0]) * cells[1] + c[1]) * cells[2] + c[2];
-    hits[r] += step_collisions_[i];
-    impact[r] += step_impact_[i];
+    hits[r] += body_[i].step_collisions;
+    impact[r] += body_[i].step_impact;
     ++particles[r];
-    total += step_collisions_[i];
+    total += body_[i].step_collisions;
   }
   const std::size_t top =
       static_cast<std::size_t>(std::max_element(hits.begin(), hits.end()) - hits.begin());

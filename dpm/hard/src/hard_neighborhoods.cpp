@@ -7,13 +7,14 @@ namespace sfb::dpm {
 
 CellGrid CellGrid::cover(const BoxWalls& box, double min_size, std::size_t particles) {
   CellGrid g;
-  double size = std::max(min_size, 1e-300);
   const Vec3 extent = box.upper - box.lower;
+  double size = std::max(min_size, 1e-6 * std::max({extent.x, extent.y, extent.z}));
   const double max_cells = std::max<double>(2.0 * static_cast<double>(particles), 4096);
+  auto count = [&](double e) { return std::max(1, static_cast<int>(std::min(e / size, 1e6))); };
   for (;;) {
-    g.nx = std::max(1, static_cast<int>(extent.x / size));
-    g.ny = std::max(1, static_cast<int>(extent.y / size));
-    g.nz = std::max(1, static_cast<int>(extent.z / size));
+    g.nx = count(extent.x);
+    g.ny = count(extent.y);
+    g.nz = count(extent.z);
     if (static_cast<double>(g.nx) * g.ny * g.nz <= max_cells) break;
     size *= 1.25;
   }

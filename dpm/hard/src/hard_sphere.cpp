@@ -10,7 +10,7 @@
 namespace sfb::dpm {
 namespace {
 
-// event_with_ codes besides a partner slot (>= 0): walls -1..-6, then these.
+// Event::with codes besides a partner slot (>= 0): walls -1..-6, then these.
 constexpr std::int32_t kLeaveNeighborhood = -7, kNoEvent = -8;
 constexpr std::int32_t wall_code(int wall) {
   return -1 - wall;
@@ -20,15 +20,15 @@ constexpr std::int32_t wall_code(int wall) {
 constexpr ContactMaterial kElastic{1.0, 0.0, 0.0};
 
 // All neighbourhoods are placed anew, with the particles re-sorted by cell, at the start of a
-// flow step once this many particles per particle have left their neighbourhood since the last
-// time: one sorted pass over all is cheaper than many single moves, and keeps the partners'
+// flow step once the particles have left their neighbourhoods this many times each since the
+// last time: one sorted pass over all is cheaper than many single moves, and keeps the partners'
 // data close in memory.
 constexpr double kMovesPerRebuild = 4;
 
 // Moving every particle to the end of each flow step rounds its position each time, the same
 // way step after step, while a prediction made many steps ago assumed the exact straight line:
 // a particle that flew this many flow steps without an event is predicted again, which bounds
-// the drift to kRefreshSteps ulp of its position (1e-14 m in a 0.1 m box).
+// the drift to kRefreshSteps ulp of its position (1.4e-15 m in a 0.1 m box).
 constexpr std::uint64_t kRefreshSteps = 100;
 
 std::string fmt(const char* f, double v) {
@@ -74,8 +74,7 @@ HardSphereSolver::HardSphereSolver(ParticleState& particles, const BoxWalls& box
     if (!box_.contains(p_.position[i]))
       throw InputError("", "particle " + std::to_string(p_.id[i]), "starts outside the box");
   }
-  for (std::size_t i = 0; i < p_.size(); ++i) r_max_ = std::max(r_max_, p_.radius[i]);
-  skin_ = settings_.skin > 0 ? settings_.skin : kDefaultSkin * 2 * r_max_;
+  choose_skin();
   check_start();
   set_gravity_forces();
 }
@@ -128,10 +127,17 @@ void HardSphereSolver::set_gravity_forces() {
 }
 
 // Sorts the particles by cell, builds the neighbourhoods and sizes every per-particle array.
+// The settings' skin, or kDefaultSkin diameters of the largest sphere (1 mm without spheres).
+void HardSphereSolver::choose_skin() {
+  r_max_ = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) r_max_ = std::max(r_max_, p_.radius[i]);
+  skin_ = settings_.skin > 0 ? settings_.skin : r_max_ > 0 ? kDefaultSkin * 2 * r_max_ : 1e-3;
+}
+
 void HardSphereSolver::setup() {
   const std::size_t n = p_.size();
-  double r_max = 0;
-  for (std::size_t i = 0; i < n; ++i) r_max = std::max(r_max, p_.radius[i]);
+  choose_skin();
+  const double r_max = r_max_;
   // Sort by cell of the neighbourhood grid (x slowest), keeping each cell's order.
   const CellGrid grid = CellGrid::cover(box_, 2 * r_max + skin_, n);
   std::vector<std::int32_t> key(n);
@@ -144,23 +150,20 @@ void HardSphereSolver::setup() {
     order[static_cast<std::size_t>(start[static_cast<std::size_t>(key[i])]++)] =
         static_cast<std::int32_t>(i);
   p_.permute(order);
-  std::vector<double> last(n, -INFINITY);
-  for (std::size_t i = 0; i < n && last_collision_.size() == n; ++i)
-    last[i] = last_collision_[static_cast<std::size_t>(order[i])];
-  last_collision_.swap(last);
+  std::vector<double> last(n, -INFINITY);  // the TC clock survives a re-sort
+  for (std::size_t i = 0; i < n && body_.size() == n; ++i)
+    last[i] = body_[static_cast<std::size_t>(order[i])].last_collision;
 
   f_.resize(n);
   for (std::size_t i = 0; i < n; ++i) f_[i] = {p_.position[i], 0.0, p_.velocity[i], p_.radius[i]};
   nbh_.build(p_.position, p_.radius, box_, skin_);
-  event_time_.assign(n, INFINITY);
-  event_with_.assign(n, kNoEvent);
-  step_collisions_.assign(n, 0);
-  step_impact_.assign(n, 0.0);
+  event_.assign(n, {INFINITY, kNoEvent, 0, 0});
+  body_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    body_[i] = {p_.inv_mass[i], p_.inv_inertia[i], last[i], 0.0, 0, 0, p_.species[i]};
   step_touched_.clear();
   omega_backup_.clear();
-  version_.assign(n, 0);
-  predicted_at_.assign(n, 0);
-  event_version_.assign(n, 0);
+
   queue_.reset(n);
   moves_at_setup_ = counters_.neighborhood_moves;
   ready_ = true;
@@ -168,9 +171,10 @@ void HardSphereSolver::setup() {
 }
 
 // Takes the caller's particle state at the start of a flow step: a full setup on the first
-// step, after particles were added, removed or resized, and when many have left their
-// neighbourhoods since the last setup (kMovesPerRebuild); otherwise only the particles the caller
-// moved get a new neighbourhood, and any change of a position or velocity means new predictions.
+// step, after particles were added, removed, resized or changed mass or species, and when many have
+// left their neighbourhoods since the last setup (kMovesPerRebuild); otherwise only the particles
+// the caller moved get a new neighbourhood, and any change of a position or velocity means new
+// predictions.
 bool HardSphereSolver::take_state() {
   const std::size_t n = p_.size();
   auto check = [&](std::size_t i) {
@@ -178,13 +182,16 @@ bool HardSphereSolver::take_state() {
     if (!finite(x)) report_bad_particle(i, x, v, "has a non-finite position");
     if (!finite(v)) report_bad_particle(i, x, v, "has a non-finite velocity");
     if (!box_.contains(x)) report_bad_particle(i, x, v, "is outside the box");
+    if (p_.species[i] < 0 || p_.species[i] >= n_species_)
+      report_bad_particle(i, x, v, "has a species out of range");
   };
   bool rebuild = !ready_ || f_.size() != n ||
                  static_cast<double>(counters_.neighborhood_moves - moves_at_setup_) >
                      kMovesPerRebuild * static_cast<double>(n);
   std::size_t first = n;  // the first particle the caller changed since the last step
   for (std::size_t i = 0; i < n && !rebuild && first == n; ++i) {
-    rebuild = p_.radius[i] != f_[i].r;
+    rebuild = p_.radius[i] != f_[i].r || p_.inv_mass[i] != body_[i].inv_mass ||
+              p_.inv_inertia[i] != body_[i].inv_inertia || p_.species[i] != body_[i].species;
     if (!same(p_.position[i], f_[i].x) || !same(p_.velocity[i], f_[i].v)) first = i;
   }
   if (rebuild) {
@@ -194,7 +201,8 @@ bool HardSphereSolver::take_state() {
   }
   std::vector<std::int32_t> moved_by_caller;
   for (std::size_t i = first; i < n; ++i) {
-    rebuild = rebuild || p_.radius[i] != f_[i].r;
+    rebuild = rebuild || p_.radius[i] != f_[i].r || p_.inv_mass[i] != body_[i].inv_mass ||
+              p_.inv_inertia[i] != body_[i].inv_inertia || p_.species[i] != body_[i].species;
     const bool moved = !same(p_.position[i], f_[i].x);
     if (!moved && same(p_.velocity[i], f_[i].v)) continue;
     check(i);
@@ -272,12 +280,10 @@ void HardSphereSolver::predict(std::int32_t i) {
     }
   }
   counters_.predictions += static_cast<std::uint64_t>(end - first);
-  event_time_[i] = now_ + best;
-  event_with_[i] = with;
-  predicted_at_[static_cast<std::size_t>(i)] = counters_.flow_steps;
-  if (with >= 0)
-    event_version_[static_cast<std::size_t>(i)] = version_[static_cast<std::size_t>(with)];
-  queue_.set(i, event_time_[i]);
+  const auto ui = static_cast<std::size_t>(i);
+  event_[ui] = {now_ + best, with, with >= 0 ? body_[static_cast<std::size_t>(with)].version : 0,
+                counters_.flow_steps};
+  queue_.set(i, event_[ui].time);
 }
 
 void HardSphereSolver::predict_all() {
@@ -289,7 +295,7 @@ void HardSphereSolver::predict_all() {
 // The first collision of a particle in this flow step: it joins the step's colliders, and its
 // spin (updated in place) is saved so that a step stopped by an error leaves its start state.
 void HardSphereSolver::touch(std::size_t i) {
-  if (step_collisions_[i] > 0) return;
+  if (body_[i].step_collisions > 0) return;
   step_touched_.push_back(static_cast<std::int32_t>(i));
   omega_backup_.push_back(p_.omega[i]);
 }
@@ -300,9 +306,10 @@ void HardSphereSolver::count_collision(std::int32_t a, std::int32_t b, double im
   for (const std::int32_t s : {a, b}) {
     if (s < 0) continue;
     const auto u = static_cast<std::size_t>(s);
-    ++step_collisions_[u];
-    step_impact_[u] += impact;
-    last_collision_[u] = now_;
+    Body& b = body_[u];
+    ++b.step_collisions;
+    b.step_impact += impact;
+    b.last_collision = now_;
   }
   if (elastic) {
     ++counters_.elastic_collisions;
@@ -323,20 +330,21 @@ void HardSphereSolver::collide_pair(std::int32_t a, std::int32_t b) {
   }
   const Vec3 n = (1.0 / norm(d)) * d;  // (3.16)
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-  const bool elastic = settings_.tc > 0 && (now_ - last_collision_[ia] < settings_.tc ||
-                                            now_ - last_collision_[ib] < settings_.tc);
+  Body& ba = body_[ia];
+  Body& bb = body_[ib];
+  const bool elastic = settings_.tc > 0 && (now_ - ba.last_collision < settings_.tc ||
+                                            now_ - bb.last_collision < settings_.tc);
   const ContactMaterial& m =
-      elastic
-          ? kElastic
-          : pair_material_[static_cast<std::size_t>(p_.species[ia] * n_species_ + p_.species[ib])];
+      elastic ? kElastic
+              : pair_material_[static_cast<std::size_t>(ba.species * n_species_ + bb.species)];
   touch(ia);
   touch(ib);
   Vec3* w = p_.omega.data();
   const Vec3 v0 = contact_velocity(fa.v, fb.v, w[ia], w[ib], fa.r, fb.r, n);  // (3.17)
-  const Impulse imp = collision_impulse(m, reduced_mass(p_.inv_mass[ia], p_.inv_mass[ib]), n, v0);
-  const KickedSphere ka = impulse_response(imp.J, n, p_.inv_mass[ia], p_.inv_inertia[ia], fa.r);
-  const KickedSphere kb =
-      impulse_response(-imp.J, -n, p_.inv_mass[ib], p_.inv_inertia[ib], fb.r);  // (3.19, 3.20)
+  const Impulse imp = collision_impulse(m, reduced_mass(ba.inv_mass, bb.inv_mass), n, v0);
+  const KickedSphere ka = impulse_response(imp.J, n, ba.inv_mass, ba.inv_inertia, fa.r);
+  const KickedSphere kb = impulse_response(-imp.J, -n, bb.inv_mass, bb.inv_inertia, fb.r);
+  // (3.19, 3.20)
   fa.v += ka.dv;
   w[ia] += ka.dw;
   fb.v += kb.dv;
@@ -350,8 +358,8 @@ void HardSphereSolver::collide_pair(std::int32_t a, std::int32_t b) {
     check_overlaps_of(a);
     check_overlaps_of(b);
   }
-  ++version_[ia];
-  ++version_[ib];
+  ++ba.version;
+  ++bb.version;
   predict(a);
   predict(b);
 }
@@ -367,14 +375,15 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
     predict(a);
     return;
   }
-  const bool elastic = settings_.tc > 0 && now_ - last_collision_[ia] < settings_.tc;
+  Body& ba = body_[ia];
+  const bool elastic = settings_.tc > 0 && now_ - ba.last_collision < settings_.tc;
   const ContactMaterial& m = elastic ? kElastic
-                                     : wall_material_[static_cast<std::size_t>(p_.species[ia]) * 6 +
+                                     : wall_material_[static_cast<std::size_t>(ba.species) * 6 +
                                                       static_cast<std::size_t>(wall)];
   touch(ia);
   const Vec3 v0 = contact_velocity(fa.v, {}, p_.omega[ia], {}, fa.r, 0, n);
-  const Impulse imp = collision_impulse(m, reduced_mass(p_.inv_mass[ia], 0), n, v0);  // m_ab = m_a
-  const KickedSphere k = impulse_response(imp.J, n, p_.inv_mass[ia], p_.inv_inertia[ia], fa.r);
+  const Impulse imp = collision_impulse(m, reduced_mass(ba.inv_mass, 0), n, v0);  // m_ab = m_a
+  const KickedSphere k = impulse_response(imp.J, n, ba.inv_mass, ba.inv_inertia, fa.r);
   fa.v += k.dv;
   p_.omega[ia] += k.dw;
   wall_impulse_ += imp.J;
@@ -385,7 +394,7 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
   if (observer_)
     observer_({now_, a, wall_code(wall), fa.x - fa.r * n, impact, elastic, imp.sticking});
   if (settings_.check_overlaps) check_overlaps_of(a);
-  ++version_[ia];
+  ++ba.version;
   predict(a);
 }
 
@@ -395,50 +404,34 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
 void HardSphereSolver::leave_neighborhood(std::int32_t a) {
   ++counters_.neighborhood_moves;
   for (const std::int32_t j : nbh_.move(a, position_now(a)))
-    if (event_with_[j] == a) predict(j);
+    if (event_[static_cast<std::size_t>(j)].with == a) predict(j);
   predict(a);
 }
 
 void HardSphereSolver::advance(double duration) {
   if (!(duration > 0 && std::isfinite(duration)))
     throw InputError("", "flow step", "expected a positive duration, found " + fmt("%g", duration));
-  const std::size_t n = p_.size();
-  if (take_state()) predictions_valid_ = false;
-  now_ = 0;
-  bool kicked = false;  // first half kick (see the top of hard_sphere.hpp)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 F = p_.external_force[i];
-    if (F.x == 0 && F.y == 0 && F.z == 0) continue;
-    if (!finite(F)) report_bad_particle(i, f_[i].x, f_[i].v, "has a non-finite external force");
-    f_[i].v += (0.5 * duration * p_.inv_mass[i]) * F;
-    kicked = true;
-  }
-  queue_.fill(event_time_.data(), duration);  // stale times are replaced by predict_all
-  if (kicked || !predictions_valid_) {
-    predict_all();
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      if (counters_.flow_steps - predicted_at_[i] >= kRefreshSteps)
-        predict(static_cast<std::int32_t>(i));
-  }
-  const std::uint64_t budget = std::max<std::uint64_t>(
-      settings_.min_collision_budget,
-      static_cast<std::uint64_t>(settings_.collisions_per_particle * static_cast<double>(n)));
-  step_collision_count_ = 0;
-  step_elastic_ = 0;
   for (const std::int32_t i : step_touched_) {  // only the last step's colliders
-    step_collisions_[static_cast<std::size_t>(i)] = 0;
-    step_impact_[static_cast<std::size_t>(i)] = 0;
+    if (static_cast<std::size_t>(i) >= body_.size()) continue;
+    body_[static_cast<std::size_t>(i)].step_collisions = 0;
+    body_[static_cast<std::size_t>(i)].step_impact = 0;
   }
   step_touched_.clear();
   omega_backup_.clear();
+  step_collision_count_ = 0;
+  step_elastic_ = 0;
   try {
+    start_step(duration);
+    const std::uint64_t budget =
+        std::max<std::uint64_t>(settings_.min_collision_budget,
+                                static_cast<std::uint64_t>(settings_.collisions_per_particle *
+                                                           static_cast<double>(p_.size())));
     while (!queue_.empty()) {
       const std::int32_t a = queue_.first();
       now_ = queue_.first_time();
-      const std::int32_t with = event_with_[a];
-      if (with >= 0 &&
-          event_version_[static_cast<std::size_t>(a)] != version_[static_cast<std::size_t>(with)]) {
+      const Event& e = event_[static_cast<std::size_t>(a)];
+      const std::int32_t with = e.with;
+      if (with >= 0 && e.partner_version != body_[static_cast<std::size_t>(with)].version) {
         ++counters_.stale_events;  // the partner changed course since: predict again
         predict(a);
       } else if (with >= 0) {
@@ -459,6 +452,31 @@ void HardSphereSolver::advance(double duration) {
   }
 }
 
+// The caller's state, the first half kick (see the top of hard_sphere.hpp) and the predictions
+// the step needs: all of them after a kick or a change, else only the stale-by-age ones.
+void HardSphereSolver::start_step(double duration) {
+  const std::size_t n = p_.size();
+  if (take_state()) predictions_valid_ = false;
+  now_ = 0;
+  bool kicked = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 F = p_.external_force[i];
+    if (F.x == 0 && F.y == 0 && F.z == 0) continue;
+    if (!finite(F)) report_bad_particle(i, f_[i].x, f_[i].v, "has a non-finite external force");
+    f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
+    kicked = true;
+  }
+  // Stale times are replaced by predict_all.
+  queue_.fill(n, duration, [&](std::size_t i) { return event_[i].time; });
+  if (kicked || !predictions_valid_) {
+    predict_all();
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      if (counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
+        predict(static_cast<std::int32_t>(i));
+  }
+}
+
 // Every particle to the end of the step, the second half kick, the state back to the caller,
 // and the clock restarted at zero for the next step.
 void HardSphereSolver::finish_step(double duration) {
@@ -472,7 +490,7 @@ void HardSphereSolver::finish_step(double duration) {
     f.t = 0;
     const Vec3 F = p_.external_force[i];
     if (F.x != 0 || F.y != 0 || F.z != 0) {
-      f.v += (0.5 * duration * p_.inv_mass[i]) * F;
+      f.v += (0.5 * duration * body_[i].inv_mass) * F;
       kicked = true;
     }
     if (open) outside |= !box_.contains(f.x);  // only through a missing wall
@@ -482,8 +500,8 @@ void HardSphereSolver::finish_step(double duration) {
   for (std::size_t i = 0; i < n; ++i) {
     p_.position[i] = f_[i].x;
     p_.velocity[i] = f_[i].v;
-    last_collision_[i] -= duration;
-    event_time_[i] -= duration;
+    body_[i].last_collision -= duration;
+    event_[i].time -= duration;
   }
   now_ = 0;
   predictions_valid_ = !kicked;
@@ -500,8 +518,8 @@ double HardSphereSolver::kinetic_energy() const {
 
 std::size_t HardSphereSolver::bytes_per_particle() const {
   if (p_.size() == 0) return 0;
-  return ParticleState::bytes_per_particle() + sizeof(Flight) + sizeof(Vec3) + 8 + 4 + 8 + 4 + 8 +
-         8 + 2 * 16 + nbh_.bytes() / p_.size();
+  return ParticleState::bytes_per_particle() + sizeof(Flight) + sizeof(Event) + sizeof(Body) +
+         2 * 16 + nbh_.bytes() / p_.size();
 }
 
 }  // namespace sfb::dpm

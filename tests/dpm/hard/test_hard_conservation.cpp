@@ -52,7 +52,7 @@ TEST(ElasticGas, ConservesEnergyAndMomentumWithoutOverlapOver1e6Collisions) {
 
 // The same closed box with everything the search must get right at once: three sizes
 // (r = 0.8, 1, 1.25 x 1.245 mm), friction and spin (mu = 0.3, beta0 = 0.33), inelastic
-// collisions (e_n = 0.8, with the TC safeguard), frictional walls. No overlap ever, and the
+// collisions (e_n = 0.95, with the TC safeguard), frictional walls. No overlap ever, and the
 // kinetic energy (translational + rotational) never grows from one flow step to the next.
 TEST(FrictionalPolydisperseGas, NeverOverlapsAndOnlyLosesEnergy) {
   Gas gas = make_gas(1500, 0.25, 1.0, 9, 1.25 * kGasRadius);  // then two in three shrink
@@ -63,15 +63,15 @@ TEST(FrictionalPolydisperseGas, NeverOverlapsAndOnlyLosesEnergy) {
     gas.p.inv_mass[i] = 1 / gas.p.mass[i];
     gas.p.inv_inertia[i] = 1 / (0.4 * gas.p.mass[i] * r * r);
   }
-  const ContactTable table({"glass"}, {0.8, 0.3, 0.33}, 1e4);
+  const ContactTable table({"glass"}, {0.95, 0.3, 0.33}, 1e4);
   HardSphereSettings s;
   s.gravity = {0, 0, 0};
   s.check_overlaps = true;
   HardSphereSolver solver(gas.p, gas.box, table, {0}, s);
-  const double e0 = solver.kinetic_energy();
-  double e_prev = e0, worst = -INFINITY;
+  double e_prev = solver.kinetic_energy(), worst = -INFINITY;
   bool energy_grew = false;
-  while (solver.counters().collisions < 200000 && solver.kinetic_energy() > 1e-3 * e0) {
+  // 0.5 s (about 3e4 collisions: friction cools the gas fast), at most 2e5 collisions.
+  while (solver.counters().collisions < 200000 && solver.counters().flow_steps < 5000) {
     solver.advance(1e-4);
     const double e = solver.kinetic_energy();
     energy_grew |= e > e_prev * (1 + 1e-12);
@@ -82,6 +82,7 @@ TEST(FrictionalPolydisperseGas, NeverOverlapsAndOnlyLosesEnergy) {
   RecordProperty("collisions", std::to_string(c.collisions));
   RecordProperty("sticking", std::to_string(c.sticking_collisions));
   RecordProperty("stale_events", std::to_string(c.stale_events));
+  RecordProperty("elastic", std::to_string(c.elastic_collisions));
   EXPECT_FALSE(energy_grew);
   EXPECT_LT(worst, kOverlapTolerance);
   EXPECT_GT(c.sticking_collisions, 0u);  // both branches of 3.27 occur

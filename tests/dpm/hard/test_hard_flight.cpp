@@ -116,6 +116,8 @@ TEST(Guards, NumericalTroubleStopsAndLeavesTheStartOfTheStep) {
     EXPECT_NE(std::string(e.what()).find("particle 5 has a non-finite velocity"), std::string::npos)
         << e.what();
   }
+  p.velocity[0].x = 0;  // repaired: the solver starts afresh
+  EXPECT_NO_THROW(solver.advance(kStep));
   // A missing wall lets a sphere out: the error names it, the state is that of the step start.
   BoxWalls open = tall_box();
   open.walls[1].present = false;  // x+
@@ -179,4 +181,18 @@ TEST(Interface, HardAndSoftRunBehindParticleCollisions) {
     for (std::size_t i = 0; i < 2; ++i)
       EXPECT_NEAR(p->velocity[i].x, p->id[i] == 0 ? -0.5 : 0.5, 0.005 * 0.5);
   }
+}
+
+// The run loop may start without particles and insert them later (inflow, droplets).
+TEST(Guards, EmptyStateThenParticlesInserted) {
+  ParticleState p;
+  HardSphereSolver solver(p, tall_box(), elastic(), {0}, HardSphereSettings{});
+  solver.advance(kStep);
+  EXPECT_EQ(solver.kinetic_energy(), 0.0);
+  p.add(0, {0.01, 0.01, 0.05}, {0, 0, 1}, kGasRadius, 0, kGasDensity);
+  p.add(1, {0.01, 0.01, 0.06}, {0, 0, -1}, kGasRadius, 0, kGasDensity);
+  for (int k = 0; k < 100; ++k) solver.advance(kStep);  // no gravity: added after it was set
+  EXPECT_NEAR(solver.skin(), 2 * kGasRadius, 1e-15);    // chosen when spheres arrived
+  EXPECT_EQ(solver.counters().collisions, 1u);
+  EXPECT_LT(worst_pair_overlap(p, tall_box()), kOverlapTolerance);
 }

@@ -14,8 +14,20 @@ class EventQueue {
  public:
   // Room for particles 0..n-1, empty, horizon -inf.
   void reset(std::size_t n);
-  // Empties the queue and queues every particle with times[i] <= horizon.
-  void fill(const double* times, double horizon);
+  // Empties the queue and queues every particle i < n with time_of(i) <= horizon.
+  template <class TimeOf>
+  void fill(std::size_t n, double horizon, TimeOf&& time_of) {
+    for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.who)] = -1;
+    heap_.clear();
+    horizon_ = horizon;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = time_of(i);
+      if (!(t <= horizon)) continue;
+      pos_[i] = static_cast<std::int32_t>(heap_.size());
+      heap_.push_back({t, static_cast<std::int32_t>(i)});
+    }
+    for (auto at = static_cast<std::int32_t>(heap_.size() / 2) - 1; at >= 0; --at) sift_down(at);
+  }
   // Particle i's next event is at time t: queued if t <= horizon, dropped otherwise.
   void set(std::int32_t i, double t) {
     const std::int32_t at = pos_[static_cast<std::size_t>(i)];

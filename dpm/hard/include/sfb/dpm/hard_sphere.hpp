@@ -14,7 +14,7 @@
 // them as their next partner when their turn comes (each prediction remembers its partner's
 // collision count, and a changed count sends the particle back to predict again). This is the
 // thesis's update of "only the collision times affected by the collision", done lazily: a
-// stale prediction is never earlier than its particle's true next event with an unchanged
+// stale prediction is never later than its particle's true next event with an unchanged
 // partner, and the changed partner predicted anew covers the pair. At the end of the flow step
 // every particle is moved to its end.
 //
@@ -44,7 +44,7 @@ struct HardSphereSettings {
   Vec3 gravity{0, 0, -9.81};
   // Neighbourhood skin, m: partners are listed within r_a + r_b + skin (eq. 3.54 has
   // r_a + r_max + 2 v_max dt_flow). 0: kDefaultSkin times the largest diameter, the fastest
-  // choice measured for gases at solids fractions 0.05-0.3 (docs/hard-sphere.md).
+  // choice measured for gases at solids fractions 0.05-0.3 (docs/accuracy-vs-cost.md).
   double skin = 0;
   // TC-model time, s: a particle's collision less than tc after its previous one is elastic
   // and frictionless. 0 switches the safeguard off.
@@ -95,7 +95,7 @@ class HardSphereSolver final : public ParticleCollisions {
   void set_gravity_forces();
   // Events to the end of a flow step of `duration` (see the top of this file). The particle
   // state is written only at the end, so a step that stops with an error leaves the state of
-  // its start.
+  // its start. Slots may be re-sorted by cell at the start of a step (`id` stays).
   void advance(double duration) override;
   double kinetic_energy() const override;  // translational + rotational, J
 
@@ -121,6 +121,7 @@ class HardSphereSolver final : public ParticleCollisions {
   };
 
   void check_start() const;
+  void choose_skin();
   void setup();
   bool take_state();
   void predict(std::int32_t i);
@@ -136,6 +137,7 @@ class HardSphereSolver final : public ParticleCollisions {
   void touch(std::size_t i);
   void count_collision(std::int32_t a, std::int32_t b, double impact, bool elastic);
   void check_overlaps_of(std::int32_t a) const;
+  void start_step(double duration);
   void finish_step(double duration);
   [[noreturn]] void report_pile_up(std::uint64_t budget) const;
   [[noreturn]] void report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const;
@@ -149,17 +151,28 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<ContactMaterial> pair_material_;  // [species a * n_species + species b]
   std::vector<ContactMaterial> wall_material_;  // [species * 6 + wall]
 
+  // A particle's next event (3.5.1): when, with whom, and the partner's collision count then.
+  struct Event {
+    double time;        // s since the start of the flow step
+    std::int32_t with;  // partner slot, or one of the codes in the .cpp
+    std::uint32_t partner_version;
+    std::uint64_t predicted_at;  // flow step of the prediction
+  };
+  // What a collision reads and writes of a particle besides its flight and spin.
+  struct Body {
+    double inv_mass, inv_inertia;   // kg-1, (kg m2)-1, copied from the ParticleState
+    double last_collision;          // s, same clock as Event::time (TC safeguard)
+    double step_impact;             // sum of impact speeds this flow step, m/s
+    std::uint32_t version;          // collisions so far, mod 2^32
+    std::uint32_t step_collisions;  // this flow step
+    std::int32_t species;
+  };
+
   std::vector<Flight> f_;
-  std::vector<double> event_time_;        // absolute, s since the start of the flow step
-  std::vector<std::int32_t> event_with_;  // partner slot, or one of the codes in the .cpp
-  std::vector<double> last_collision_;    // for the TC safeguard, same clock
-  std::vector<std::uint32_t> step_collisions_;
-  std::vector<double> step_impact_;           // sum of impact speeds this step, m/s
-  std::vector<std::int32_t> step_touched_;    // the particles that collided this step
-  std::vector<Vec3> omega_backup_;            // and their spins at its start
-  std::vector<std::uint32_t> version_;        // collisions of each particle, mod 2^32
-  std::vector<std::uint32_t> event_version_;  // the partner's version_ when predicted
-  std::vector<std::uint64_t> predicted_at_;   // flow step of the last prediction
+  std::vector<Event> event_;
+  std::vector<Body> body_;
+  std::vector<std::int32_t> step_touched_;  // the particles that collided this step
+  std::vector<Vec3> omega_backup_;          // and their spins at its start
   std::uint64_t step_elastic_ = 0;
   EventQueue queue_;
   Neighborhoods nbh_;
