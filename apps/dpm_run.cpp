@@ -72,7 +72,7 @@ int run(const Options& o, const std::string& command_line) {
   }
   RunOutput out(sim, command_line, true);
   if (o.restart) {
-    out.copy_frames(previous, sim.steps());
+    out.copy_frames(sim, previous, sim.steps());
   } else {
     out.record(sim);
   }

@@ -1,11 +1,14 @@
-# sfb::dpm_run: scenes, placement, the run loop, its output and checkpoints (dpm-run).
+# sfb::dpm_run: scenes, placement, the run loop (particles, gas and their coupling), its output
+# and checkpoints (dpm-run).
 add_library(sfb_dpm_run
   src/scene.cpp
   src/placement.cpp
   src/simulation.cpp
+  src/gas_phase.cpp
   src/run_output.cpp
   src/checkpoint.cpp
 )
 add_library(sfb::dpm_run ALIAS sfb_dpm_run)
 target_include_directories(sfb_dpm_run PUBLIC include)
-target_link_libraries(sfb_dpm_run PUBLIC sfb::dpm_particles sfb::schema sfb::core)
+target_link_libraries(sfb_dpm_run PUBLIC sfb::dpm_particles sfb::dpm_hard sfb::dpm_gas
+                                          sfb::dpm_coupling sfb::schema sfb::core)

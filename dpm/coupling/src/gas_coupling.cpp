@@ -34,6 +34,19 @@ std::vector<double> GasCoupling::interior(int axis, const std::vector<double>& f
   return out;
 }
 
+std::vector<double> GasCoupling::faces(int axis, const std::vector<double>& interior) const {
+  std::vector<double> out(grid_.faces(axis), 0.0);
+  const std::array<int, 3> n = mapping_.nodes(faces_of(axis));
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        Int3 f{i, j, k};
+        f[static_cast<std::size_t>(axis)] += 1;
+        out[grid_.face(axis, f)] = interior[static_cast<std::size_t>((k * n[1] + j) * n[0] + i)];
+      }
+  return out;
+}
+
 CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
                                 GasSources& sources) const {
   const std::size_t np = p.size();
@@ -43,67 +56,110 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
     x[i] = p.position[i];
     d[i] = 2 * p.radius[i];
   }
-  sources.porosity = mapping_.porosity(x, d);  // (3.48)
-  for (std::size_t c = 0; c < sources.porosity.size(); ++c) {
-    if (!(sources.porosity[c] > 0))
-      throw RuntimeError("coupling: porosity " + std::to_string(sources.porosity[c]) + " in cell " +
+  CouplingResult r;
+  // One stencil per particle and lattice, used for every quantity below and in forces().
+  for (int l = 0; l < 4; ++l) mapping_.stencils(x, d, static_cast<Lattice>(l), r.stencils[l]);
+  const StencilSet& cells = r.stencils[0];
+
+  // Porosity (3.48).
+  std::vector<double>& eps = sources.porosity;
+  eps.assign(grid_.cells(), 0.0);
+  for (std::size_t i = 0; i < np; ++i) cells.distribute(eps, i, M_PI / 6 * d[i] * d[i] * d[i]);
+  const double v_cell = grid_.cell_volume();
+  for (std::size_t c = 0; c < eps.size(); ++c) {
+    eps[c] = 1 - eps[c] / v_cell;
+    if (!(eps[c] > 0))
+      throw RuntimeError("coupling: porosity " + std::to_string(eps[c]) + " in cell " +
                          std::to_string(c) +
                          ": the particles overfill it (use a larger cube ratio)");
   }
-  std::array<std::vector<double>, 3> u;
-  for (int a = 0; a < 3; ++a)
-    u[static_cast<std::size_t>(a)] = interior(a, gas.velocity[static_cast<std::size_t>(a)]);
-  std::array<std::vector<double>, 3> beta, beta_v;
+  std::array<std::vector<double>, 3> u, beta, beta_v;
   for (int a = 0; a < 3; ++a) {
-    beta[static_cast<std::size_t>(a)].assign(u[static_cast<std::size_t>(a)].size(), 0.0);
-    beta_v[static_cast<std::size_t>(a)].assign(u[static_cast<std::size_t>(a)].size(), 0.0);
+    const auto A = static_cast<std::size_t>(a);
+    u[A] = interior(a, gas.velocity[A]);
+    beta[A].assign(u[A].size(), 0.0);
+    beta_v[A].assign(u[A].size(), 0.0);
   }
-  CouplingResult r;
   r.drag.resize(np);
-  const double v_cell = grid_.cell_volume();
+  r.coefficient.resize(np);
+  r.reynolds.resize(np);
   for (std::size_t i = 0; i < np; ++i) {
     DragInput in;
     in.d_p = d[i];
     in.mu_f = viscosity_;
-    in.eps_p = 1 - mapping_.interpolate(sources.porosity, x[i], d[i], Lattice::kCells);  // (3.49)
-    in.rho_f = mapping_.interpolate(gas.density, x[i], d[i], Lattice::kCells);
+    in.eps_p = 1 - cells.interpolate(eps, i);  // (3.49)
+    in.rho_f = cells.interpolate(gas.density, i);
     Vec3 uf;
     for (int a = 0; a < 3; ++a) {
-      const auto& field = u[static_cast<std::size_t>(a)];
-      uf[a] =
-          field.empty() ? p.velocity[i][a] : mapping_.interpolate(field, x[i], d[i], faces_of(a));
+      const auto A = static_cast<std::size_t>(a);
+      uf[a] = u[A].empty() ? p.velocity[i][a] : r.stencils[A + 1].interpolate(u[A], i);
     }
     const Vec3 slip = uf - p.velocity[i];
     in.slip = norm(slip);
     const double volume = M_PI / 6 * d[i] * d[i] * d[i];
     const double c = volume * drag_(in);  // V beta / eps_p, kg s-1
+    r.coefficient[i] = c;
+    r.reynolds[i] = particle_reynolds(in);
     r.drag[i] = c * slip;
     r.total += r.drag[i];
     for (int a = 0; a < 3; ++a) {
-      if (u[static_cast<std::size_t>(a)].empty()) continue;  // no interior faces: one cell deep
-      mapping_.distribute(beta[static_cast<std::size_t>(a)], x[i], d[i], faces_of(a), c / v_cell);
-      mapping_.distribute(beta_v[static_cast<std::size_t>(a)], x[i], d[i], faces_of(a),
-                          c * p.velocity[i][a] / v_cell);
+      const auto A = static_cast<std::size_t>(a);
+      if (u[A].empty()) continue;  // no interior faces: one cell deep
+      r.stencils[A + 1].distribute(beta[A], i, c / v_cell);
+      r.stencils[A + 1].distribute(beta_v[A], i, c * p.velocity[i][a] / v_cell);
     }
   }
   // Back onto the gas's face arrays (boundary faces: no drag, their velocity is prescribed).
   for (int a = 0; a < 3; ++a) {
-    auto& coef = sources.drag_coefficient[static_cast<std::size_t>(a)];
-    auto& src = sources.drag_source[static_cast<std::size_t>(a)];
-    coef.assign(grid_.faces(a), 0.0);
-    src.assign(grid_.faces(a), 0.0);
+    const auto A = static_cast<std::size_t>(a);
+    sources.drag_coefficient[A] = faces(a, beta[A]);
+    sources.drag_source[A] = faces(a, beta_v[A]);
+  }
+  return r;
+}
+
+GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
+                              const CouplingResult& mapped) const {
+  const std::size_t np = p.size();
+  if (mapped.coefficient.size() != np || mapped.stencils[0].size() != np)
+    throw RuntimeError("GasCoupling::forces: the mapping of another particle set");
+  // The pressure gradient on the interior faces: (p_hi - p_lo) / h between the two cells.
+  std::array<std::vector<double>, 3> u, grad;
+  for (int a = 0; a < 3; ++a) {
+    const auto A = static_cast<std::size_t>(a);
+    u[A] = interior(a, gas.velocity[A]);
     const std::array<int, 3> n = mapping_.nodes(faces_of(a));
+    grad[A].resize(u[A].size());
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          Int3 f{i, j, k};
-          f[static_cast<std::size_t>(a)] += 1;
-          const auto m = static_cast<std::size_t>((k * n[1] + j) * n[0] + i);
-          coef[grid_.face(a, f)] = beta[static_cast<std::size_t>(a)][m];
-          src[grid_.face(a, f)] = beta_v[static_cast<std::size_t>(a)][m];
+          const Int3 lo{i, j, k};
+          const Int3 hi = shifted(lo, a, 1);
+          grad[A][static_cast<std::size_t>((k * n[1] + j) * n[0] + i)] =
+              (gas.pressure[grid_.cell(hi)] - gas.pressure[grid_.cell(lo)]) / grid_.h(a);
         }
   }
-  return r;
+  GasForces f;
+  f.drag.resize(np);
+  f.pressure.resize(np);
+  for (std::size_t i = 0; i < np; ++i) {
+    const double d = 2 * p.radius[i];
+    const double volume = M_PI / 6 * d * d * d;
+    Vec3 uf, gp;
+    for (int a = 0; a < 3; ++a) {
+      const auto A = static_cast<std::size_t>(a);
+      if (u[A].empty()) {  // one cell deep: no gas velocity across, no gradient
+        uf[a] = p.velocity[i][a];
+        continue;
+      }
+      uf[a] = mapped.stencils[A + 1].interpolate(u[A], i);
+      gp[a] = mapped.stencils[A + 1].interpolate(grad[A], i);
+    }
+    f.drag[i] = mapped.coefficient[i] * (uf - p.velocity[i]);
+    f.pressure[i] = -volume * gp;
+    f.total_drag += f.drag[i];
+  }
+  return f;
 }
 
 }  // namespace sfb::dpm

@@ -139,6 +139,20 @@ void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
       }
 }
 
+void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p, Lattice l,
+                       StencilSet& out) const {
+  out.start.assign(1, 0);
+  out.node.clear();
+  out.weight.clear();
+  thread_local Stencil s;
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    stencil(x[p], d_p[p], l, s);
+    out.node.insert(out.node.end(), s.node.begin(), s.node.end());
+    out.weight.insert(out.weight.end(), s.weight.begin(), s.weight.end());
+    out.start.push_back(out.node.size());
+  }
+}
+
 std::vector<double> Mapping::porosity(const std::vector<Vec3>& x,
                                       const std::vector<double>& d) const {
   const std::array<int, 3> n = grid_.cells;
@@ -166,7 +180,7 @@ double Mapping::interpolate(const std::vector<double>& field, Vec3 x, double d_p
 
 void Mapping::distribute(std::vector<double>& field, Vec3 x, double d_p, Lattice l,
                          double value) const {
-  Stencil s;
+  thread_local Stencil s;
   stencil(x, d_p, l, s);
   for (std::size_t q = 0; q < s.node.size(); ++q)
     field[static_cast<std::size_t>(s.node[q])] += s.weight[q] * value;

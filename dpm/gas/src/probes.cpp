@@ -43,6 +43,16 @@ bool PressureProbes::sample(const GasSolver& gas) {
   return true;
 }
 
+void PressureProbes::restore(std::vector<std::int64_t> steps, std::vector<double> times,
+                             std::vector<std::vector<double>> values) {
+  bool fits = values.size() == probes_.size() && times.size() == steps.size();
+  for (const auto& v : values) fits = fits && v.size() == steps.size();
+  if (!fits) throw InputError("", "pressure probes: restore", "one value per probe and sample");
+  steps_ = std::move(steps);
+  times_ = std::move(times);
+  values_ = std::move(values);
+}
+
 PressureProbeWriter::PressureProbeWriter(const schema::Group& observables,
                                          const PressureProbes& probes) {
   std::shared_ptr<schema::Clock> clock;

@@ -270,6 +270,23 @@ void GasSolver::set_velocity(int axis, const std::vector<double>& values) {
   m.update_mass_fluxes();
 }
 
+void GasSolver::restore(const GasState& state, double time, std::int64_t steps) {
+  Impl& m = *impl_;
+  const StaggeredGrid& g = m.grid;
+  bool fits = state.pressure.size() == g.cells() && state.density.size() == g.cells() &&
+              state.porosity.size() == g.cells();
+  for (int a = 0; a < 3; ++a)
+    fits =
+        fits && state.velocity[a].size() == g.faces(a) && state.mass_flux[a].size() == g.faces(a);
+  if (!fits) throw InputError("", "gas state", "arrays sized for this grid");
+  m.s = state;
+  m.time = time;
+  m.steps = steps;
+  m.porosity_old = m.s.porosity;
+  m.mass_old.resize(g.cells());
+  for (std::size_t c = 0; c < g.cells(); ++c) m.mass_old[c] = m.s.porosity[c] * m.s.density[c];
+}
+
 StepReport GasSolver::step(const GasSources& sources) {
   Impl& m = *impl_;
   const StaggeredGrid& g = m.grid;

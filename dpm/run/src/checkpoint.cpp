@@ -49,6 +49,34 @@ void arrays(Io&& io, ParticleState& p, SoftSphereSolver::Snapshot& s) {
   io("nl_sqrt_m_ab", n.sqrt_m_ab), io("nl_history", n.history), io("nl_built_at", n.built_at);
 }
 
+// The gas fields, its clock and step count: with them the next gas step is the one an
+// uninterrupted run takes.
+void write_gas(const Group& g, const GasSolver& gas) {
+  const GasState& s = gas.state();
+  schema::write_vector(g, "pressure", s.pressure, "Pa");
+  schema::write_vector(g, "density", s.density, "kg m-3");
+  schema::write_vector(g, "porosity", s.porosity, "1");
+  for (int a = 0; a < 3; ++a) {
+    schema::write_vector(g, "velocity_" + std::to_string(a), s.velocity[a], "m s-1");
+    schema::write_vector(g, "mass_flux_" + std::to_string(a), s.mass_flux[a], "kg s-1");
+  }
+  schema::write_scalar(g, "time", gas.time(), "s");
+  schema::write_scalar<std::int64_t>(g, "steps", gas.steps(), "1");
+}
+
+void read_gas(const Group& g, GasSolver& gas) {
+  GasState s;
+  s.pressure = g.dataset("pressure").read<double>();
+  s.density = g.dataset("density").read<double>();
+  s.porosity = g.dataset("porosity").read<double>();
+  for (int a = 0; a < 3; ++a) {
+    s.velocity[a] = g.dataset("velocity_" + std::to_string(a)).read<double>();
+    s.mass_flux[a] = g.dataset("mass_flux_" + std::to_string(a)).read<double>();
+  }
+  gas.restore(s, g.dataset("time").read<double>().at(0),
+              g.dataset("steps").read<std::int64_t>().at(0));
+}
+
 }  // namespace
 
 std::string checkpoint_path(const Scene& scene) {
@@ -61,7 +89,9 @@ void write_checkpoint(const Simulation& sim, const std::string& path) {
     schema::File f = schema::File::create(tmp);
     const Group g = f.root().create_group("checkpoint");
     ParticleState p = sim.particles();
-    SoftSphereSolver::Snapshot s = sim.soft_spheres()->snapshot();
+    SoftSphereSolver::Snapshot s;
+    if (sim.soft_spheres()) s = sim.soft_spheres()->snapshot();
+    if (const GasPhase* gas = sim.gas()) write_gas(g.create_group("gas"), gas->solver());
     schema::write_scalar<std::int64_t>(g, "step", sim.steps(), "1");
     schema::write_string(g, "scene", sim.scene().text);
     const NeighborList::Snapshot& n = s.neighbors;
@@ -103,7 +133,12 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
   s.neighbors.cell = {geo[3], geo[4], geo[5]};
   s.counters = {c[0], c[1], c[2]};
   s.forces_valid = c[3] != 0;
-  sim.soft_spheres()->restore(std::move(s));
+  if (sim.soft_spheres()) sim.soft_spheres()->restore(std::move(s));
+  sim.restart_collisions();
+  if (GasPhase* gas = sim.gas()) {
+    if (!g.has_group("gas")) throw InputError(path, "/checkpoint/gas", "the gas state");
+    read_gas(g.group("gas"), gas->solver());
+  }
   sim.set_steps(g.dataset("step").read<std::int64_t>().at(0));
 }
 

@@ -56,20 +56,21 @@ void lattice(const Scene& s, const std::vector<Sphere>& spheres, std::mt19937_64
   if (a < 2 * r_max)
     throw InputError(s.file, "[placement] spacing",
                      "expected a spacing of at least the largest diameter");
+  // Sites keep the jitter inside the region: hard spheres may not start touching a wall.
+  const double play = 0.05 * (a - 2 * r_max), edge = r_max + play;
   int n[3];
   for (int k = 0; k < 3; ++k)
-    n[k] = static_cast<int>(std::floor((pl.upper[k] - pl.lower[k] - 2 * r_max) / a)) + 1;
+    n[k] = static_cast<int>(std::floor((pl.upper[k] - pl.lower[k] - 2 * edge) / a)) + 1;
   if (n[0] < 1 || n[1] < 1 || n[2] < 1) does_not_fit(s, 0, spheres.size());
   const std::size_t sites = static_cast<std::size_t>(n[0]) * n[1] * n[2];
   if (sites < spheres.size()) does_not_fit(s, sites, spheres.size());
   std::uniform_real_distribution<double> jitter(-1, 1);
-  const double play = 0.05 * (a - 2 * r_max);
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const std::size_t ix = i % n[0], iy = (i / n[0]) % n[1],
                       iz = i / (static_cast<std::size_t>(n[0]) * n[1]);
-    const Vec3 x{pl.lower.x + r_max + a * ix + play * jitter(rng),
-                 pl.lower.y + r_max + a * iy + play * jitter(rng),
-                 pl.lower.z + r_max + a * iz + play * jitter(rng)};
+    const Vec3 x{pl.lower.x + edge + a * ix + play * jitter(rng),
+                 pl.lower.y + edge + a * iy + play * jitter(rng),
+                 pl.lower.z + edge + a * iz + play * jitter(rng)};
     p.add(static_cast<std::int64_t>(i), x, {}, spheres[i].radius, spheres[i].species,
           s.species[static_cast<std::size_t>(spheres[i].species)].density);
   }

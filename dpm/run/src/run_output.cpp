@@ -4,30 +4,96 @@
 #include <cmath>
 
 #include "sfb/core/error.hpp"
+#include "sfb/dpm/gas/field_output.hpp"
 #include "sfb/schema/write.hpp"
 #include "sfb/schema/xdmf.hpp"
 
 namespace sfb::dpm {
+namespace {
+
+const std::vector<schema::FieldSpec> kFields = {{"gas_velocity", 3, "m s-1"},
+                                                {"pressure", 1, "Pa"},
+                                                {"gas_density", 1, "kg m-3"},
+                                                {"porosity", 1, "1"},
+                                                {"solids_flux", 3, "kg m-2 s-1"}};
+
+// The gas fields at the cell centres and the solids mass flux sum m_i v_i / V_cell of the
+// particles whose centre lies in the cell (the flux PIV measures, eps_s rho_s v_s).
+FieldFrame gas_fields(const Simulation& sim) {
+  const GasSolver& gas = sim.gas()->solver();
+  const GasState& s = gas.state();
+  const StaggeredGrid& g = gas.grid();
+  FieldFrame f;
+  f["gas_velocity"] = gas.cell_velocity();
+  f["pressure"] = s.pressure;
+  f["gas_density"] = s.density;
+  f["porosity"] = s.porosity;
+  std::vector<double>& flux = f["solids_flux"];
+  flux.assign(3 * g.cells(), 0.0);
+  const ParticleState& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    Int3 c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>(std::floor(p.position[i][a] / g.h(a))), 0, g.n(a) - 1);
+    const std::size_t k = g.cell(c);
+    for (int a = 0; a < 3; ++a) flux[3 * k + a] += p.mass[i] * p.velocity[i][a] / g.cell_volume();
+  }
+  return f;
+}
+
+std::vector<std::int64_t> reynolds_counts(const std::vector<double>& re) {
+  const std::vector<double>& edges = reynolds_bin_edges();
+  std::vector<std::int64_t> counts(edges.size() - 1, 0);
+  for (double r : re) {
+    const auto it = std::upper_bound(edges.begin() + 1, edges.end() - 1, r);
+    ++counts[static_cast<std::size_t>(it - edges.begin() - 1)];
+  }
+  return counts;
+}
+
+}  // namespace
 
 std::int64_t steps_between(double rate, double dt) {
   if (!(rate > 0)) return 0;
   return std::max<std::int64_t>(1, std::llround(1.0 / (rate * dt)));
 }
 
+const std::vector<double>& reynolds_bin_edges() {
+  static const std::vector<double> edges = [] {
+    std::vector<double> e{0};
+    for (int k = -10; k <= 25; ++k) e.push_back(std::pow(10.0, k / 5.0));
+    return e;
+  }();
+  return edges;
+}
+
 RunOutput::RunOutput(const Simulation& sim, const std::string& command_line, bool force)
     : out_(sim.scene().output.file, force,
            {"dpm-run", command_line, {{"scene", sim.scene().text}}, sim.scene().seed}) {
   const Scene& s = sim.scene();
+  average_after_ = s.output.average_after;
   particle_every_ = steps_between(s.output.particle_rate, s.flow_dt);
+  const schema::Group obs = out_.group("observables");
   if (particle_every_ > 0) {
     particles_ = std::make_unique<schema::ParticleWriter>(
         out_.group("particles"), "all", sim.particles().size(), std::array<double, 3>{0, 0, 0},
         std::array<double, 3>{s.size.x, s.size.y, s.size.z}, schema::ParticleElements::all());
-    const schema::Group obs = out_.group("observables");
     energy_ = std::make_unique<schema::TimeSeries>(
         schema::TimeSeries::create<double>(obs, "kinetic_energy", {}, "J"));
     contacts_ = std::make_unique<schema::TimeSeries>(
         schema::TimeSeries::create<std::int64_t>(obs, "contacts", {}, "1", energy_->clock()));
+  }
+  if (const GasPhase* gas = sim.gas()) {
+    pressure_ = std::make_unique<PressureProbeWriter>(obs, gas->probes());
+    field_every_ = steps_between(s.output.field_rate, s.flow_dt);
+    if (field_every_ > 0) {
+      grid_ = schema_grid(gas->solver().grid());
+      fields_ = std::make_unique<schema::FieldWriter>(out_.group("fields"), grid_, kFields);
+      const std::vector<double>& edges = reynolds_bin_edges();
+      reynolds_ = std::make_unique<schema::TimeSeries>(schema::TimeSeries::create<std::int64_t>(
+          obs, "particle_reynolds", {edges.size() - 1}, "1", nullptr, 4));
+      schema::write_vector(reynolds_->group(), "bin_edges", edges, "1");
+    }
   }
 }
 
@@ -56,52 +122,142 @@ void RunOutput::write_particles(std::int64_t step, double time, const ParticleSt
   particles_->write(step, time, {x, v, w, r, sp, id});
 }
 
-void RunOutput::record(const Simulation& sim) {
-  if (particle_every_ == 0 || sim.steps() % particle_every_ != 0) return;
+void RunOutput::write_fields(std::int64_t step, double time, const FieldFrame& frame,
+                             const std::vector<std::int64_t>& counts) {
+  std::map<std::string, const double*> values;
+  for (const auto& [name, v] : frame) values[name] = v.data();
+  fields_->write(step, time, values);
+  reynolds_->append(step, time, counts.data());
+  if (time < average_after_ - 1e-12) return;
+  for (const auto& [name, v] : frame) {
+    std::vector<double>& s = sum_[name];
+    std::vector<double>& q = sum_squares_[name];
+    s.resize(v.size(), 0.0);
+    q.resize(v.size(), 0.0);
+    for (std::size_t k = 0; k < v.size(); ++k) s[k] += v[k], q[k] += v[k] * v[k];
+  }
+  reynolds_sum_.resize(counts.size(), 0);
+  for (std::size_t k = 0; k < counts.size(); ++k) reynolds_sum_[k] += counts[k];
+  ++averaged_frames_;
+  last_averaged_step_ = step;
+  last_averaged_time_ = time;
+}
+
+void RunOutput::record(Simulation& sim) {
   const auto t0 = std::chrono::steady_clock::now();
-  write_particles(sim.steps(), sim.time(), sim.particles());
-  const double e = sim.kinetic_energy();
-  const std::int64_t c = sim.soft_spheres()->contacts();
-  energy_->clock()->tick(sim.steps(), sim.time());
-  energy_->write_current(&e);
-  contacts_->write_current(&c);
+  const std::int64_t step = sim.steps();
+  if (particle_every_ > 0 && step % particle_every_ == 0) {
+    write_particles(step, sim.time(), sim.particles());
+    const double e = sim.kinetic_energy();
+    const std::int64_t c = sim.contacts();
+    energy_->clock()->tick(step, sim.time());
+    energy_->write_current(&e);
+    contacts_->write_current(&c);
+  }
+  if (pressure_) pressure_->write_pending(sim.gas()->probes());
+  if (field_every_ > 0 && step % field_every_ == 0)
+    write_fields(step, sim.time(), gas_fields(sim), reynolds_counts(sim.gas()->reynolds()));
   out_.flush();
-  auto& st = const_cast<Simulation&>(sim).stages().output;
+  auto& st = sim.stages().output;
   st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++st.calls;
 }
 
-void RunOutput::copy_frames(const std::string& previous, std::int64_t last_step) {
-  if (particle_every_ == 0) return;
+void RunOutput::copy_frames(Simulation& sim, const std::string& previous, std::int64_t last_step) {
   const schema::File f = schema::File::open_read(previous);
   const schema::Group root = f.root();
-  const schema::SeriesView pos = schema::open_series(root.group("particles/all/position"));
-  const auto n = static_cast<std::size_t>(pos.frame[0]);
-  auto frame3 = [&](const char* name, std::size_t i) {
-    return schema::open_series(root.group(std::string("particles/all/") + name))
-        .read_frame<double>(i);
-  };
-  const schema::SeriesView energy = schema::open_series(root.group("observables/kinetic_energy"));
-  const schema::SeriesView contacts = schema::open_series(root.group("observables/contacts"));
-  for (std::size_t i = 0; i < pos.frames() && pos.step[i] <= last_step; ++i) {
-    const std::vector<double> x = pos.read_frame<double>(i), v = frame3("velocity", i),
-                              w = frame3("angular_velocity", i), r = frame3("radius", i);
-    const std::vector<std::int32_t> sp =
-        schema::open_series(root.group("particles/all/species")).read_frame<std::int32_t>(i);
-    const std::vector<std::int64_t> id =
-        schema::open_series(root.group("particles/all/id")).read_frame<std::int64_t>(i);
-    if (x.size() != 3 * n) throw InputError(previous, "/particles/all", "frame size mismatch");
-    particles_->write(pos.step[i], pos.time[i], {x, v, w, r, sp, id});
-    const double e = energy.read_frame<double>(i).at(0);
-    const std::int64_t c = contacts.read_frame<std::int64_t>(i).at(0);
-    energy_->clock()->tick(energy.step[i], energy.time[i]);
-    energy_->write_current(&e);
-    contacts_->write_current(&c);
+  if (particle_every_ > 0) {
+    const schema::SeriesView pos = schema::open_series(root.group("particles/all/position"));
+    const auto n = static_cast<std::size_t>(pos.frame[0]);
+    auto frame = [&](const char* name, std::size_t i) {
+      return schema::open_series(root.group(std::string("particles/all/") + name))
+          .read_frame<double>(i);
+    };
+    const schema::SeriesView energy = schema::open_series(root.group("observables/kinetic_energy"));
+    const schema::SeriesView contacts = schema::open_series(root.group("observables/contacts"));
+    for (std::size_t i = 0; i < pos.frames() && pos.step[i] <= last_step; ++i) {
+      const std::vector<double> x = pos.read_frame<double>(i), v = frame("velocity", i),
+                                w = frame("angular_velocity", i), r = frame("radius", i);
+      const std::vector<std::int32_t> sp =
+          schema::open_series(root.group("particles/all/species")).read_frame<std::int32_t>(i);
+      const std::vector<std::int64_t> id =
+          schema::open_series(root.group("particles/all/id")).read_frame<std::int64_t>(i);
+      if (x.size() != 3 * n) throw InputError(previous, "/particles/all", "frame size mismatch");
+      particles_->write(pos.step[i], pos.time[i], {x, v, w, r, sp, id});
+      const double e = energy.read_frame<double>(i).at(0);
+      const std::int64_t c = contacts.read_frame<std::int64_t>(i).at(0);
+      energy_->clock()->tick(energy.step[i], energy.time[i]);
+      energy_->write_current(&e);
+      contacts_->write_current(&c);
+    }
+  }
+  if (pressure_) {  // the samples so far, so the signal continues without a gap
+    PressureProbes& probes = sim.gas()->probes();
+    std::vector<std::int64_t> steps;
+    std::vector<double> times;
+    std::vector<std::vector<double>> values(probes.probes().size());
+    for (std::size_t k = 0; k < probes.probes().size(); ++k) {
+      const schema::SeriesView s =
+          schema::open_series(root.group("observables/" + probes.probes()[k].name));
+      for (std::size_t i = 0; i < s.frames() && s.step[i] <= last_step; ++i) {
+        if (k == 0) steps.push_back(s.step[i]), times.push_back(s.time[i]);
+        values[k].push_back(s.read_frame<double>(i).at(0));
+      }
+    }
+    probes.restore(std::move(steps), std::move(times), std::move(values));
+  }
+  if (field_every_ > 0) {
+    std::map<std::string, schema::SeriesView> series;
+    for (const schema::FieldSpec& spec : kFields)
+      series.emplace(spec.name, schema::open_series(root.group("fields/" + spec.name)));
+    const schema::SeriesView re = schema::open_series(root.group("observables/particle_reynolds"));
+    const schema::SeriesView& first = series.begin()->second;
+    for (std::size_t i = 0; i < first.frames() && first.step[i] <= last_step; ++i) {
+      FieldFrame frame;
+      for (const auto& [name, s] : series) frame[name] = s.read_frame<double>(i);
+      write_fields(first.step[i], first.time[i], frame, re.read_frame<std::int64_t>(i));
+    }
   }
   out_.flush();
 }
 
+void RunOutput::write_averages() {
+  if (averaged_frames_ == 0 || !fields_) return;
+  std::vector<schema::FieldSpec> specs;
+  FieldFrame stats;
+  const double n = static_cast<double>(averaged_frames_);
+  for (const schema::FieldSpec& spec : kFields) {
+    specs.push_back({spec.name + "_mean", spec.components, spec.unit});
+    specs.push_back({spec.name + "_rms", spec.components, spec.unit});
+    const std::vector<double>& s = sum_[spec.name];
+    const std::vector<double>& q = sum_squares_[spec.name];
+    std::vector<double>& mean = stats[spec.name + "_mean"];
+    std::vector<double>& rms = stats[spec.name + "_rms"];
+    mean.resize(s.size());
+    rms.resize(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      mean[k] = s[k] / n;
+      rms[k] = std::sqrt(std::max(0.0, q[k] / n - mean[k] * mean[k]));  // about the mean
+    }
+  }
+  schema::FieldWriter averages(out_.group("fields"), grid_, specs);
+  std::map<std::string, const double*> values;
+  for (const auto& [name, v] : stats) values[name] = v.data();
+  averages.write(last_averaged_step_, last_averaged_time_, values);
+
+  const schema::Group re = out_.group("observables").create_group("particle_reynolds_distribution");
+  schema::write_vector(re, "bin_edges", reynolds_bin_edges(), "1");
+  double total = 0;
+  for (std::int64_t c : reynolds_sum_) total += static_cast<double>(c);
+  std::vector<double> fraction(reynolds_sum_.size());
+  for (std::size_t k = 0; k < fraction.size(); ++k)
+    fraction[k] = total > 0 ? static_cast<double>(reynolds_sum_[k]) / total : 0.0;
+  schema::write_vector(re, "fraction", fraction, "1");
+  schema::write_scalar<std::int64_t>(re, "frames", averaged_frames_, "1");
+}
+
 void RunOutput::commit(const Simulation& sim, const std::string& status) {
+  write_averages();
   const schema::Group st = out_.group("observables/stage_times");
   const StageTimes& t = sim.stages();
   for (auto [name, stage] : {std::pair{"particles", t.particles}, std::pair{"gas", t.gas},
@@ -115,6 +271,9 @@ void RunOutput::commit(const Simulation& sim, const std::string& status) {
   particles_.reset();
   energy_.reset();
   contacts_.reset();
+  pressure_.reset();
+  fields_.reset();
+  reynolds_.reset();
   out_.commit();
   schema::write_xdmf_sidecar(out_.path(), true);
 }

@@ -1,5 +1,6 @@
 #include "sfb/dpm/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +79,22 @@ void read_gas(const Reader& top, Scene& s) {
   g.pressure = r.quantity("pressure", D::kPressure, g.pressure, Range::positive());
   g.viscosity = r.quantity("viscosity", D::kViscosity, g.viscosity, Range::positive());
   g.molar_mass = r.number("molar_mass", g.molar_mass, Range::positive());  // kg/mol
-  g.probe_height = r.quantity("probe_height", D::kLength, g.probe_height, Range::positive());
+  g.probe = {s.size.x / 2, s.size.y / 2, 0.01};
+  if (r.has("probe")) g.probe = vec3(r, "probe", D::kLength);
+  for (int a = 0; a < 3; ++a)
+    if (!(g.probe[a] >= 0 && g.probe[a] <= s.size[a]))
+      r.fail("probe", "expected a point inside the domain (m)");
+  if (const config::Value* v = r.value("free_slip")) {
+    if (v->kind() != config::Kind::kArray) r.fail("free_slip", "expected an array of wall names");
+    for (const config::Value& w : v->as_array()) {
+      const auto* k = w.kind() == config::Kind::kString
+                          ? std::find(std::begin(kWallKeys), std::end(kWallKeys), w.as_string())
+                          : std::end(kWallKeys);
+      if (k == std::end(kWallKeys))
+        r.fail("free_slip", "expected wall names among x_min, x_max, y_min, y_max, z_min, z_max");
+      g.free_slip[static_cast<std::size_t>(k - std::begin(kWallKeys))] = true;
+    }
+  }
   for (const Reader& in : r.tables("inflow")) {
     InflowSpec f;
     const std::vector<double> x = in.quantities("x", D::kLength, 2);
@@ -91,6 +107,17 @@ void read_gas(const Reader& top, Scene& s) {
     g.inflow.push_back(f);
   }
   if (g.inflow.empty()) r.fail("inflow", "expected at least one [[gas.inflow]] section");
+  // The gas step is implicit, but a Courant number above 1 at the inflow smears the jet over
+  // cells within one step: refuse it (u_in dt / h <= 1 on the vertical axis).
+  double fastest = 0;
+  for (const InflowSpec& f : g.inflow) fastest = std::max(fastest, f.velocity);
+  const double h_z = s.size.z / s.cells[2], courant = fastest * s.flow_dt / h_z;
+  if (courant > 1)
+    r.fail("inflow", "expected a Courant number u dt / h_z <= 1 at the inflow; " +
+                         std::to_string(fastest) + " m/s with dt = " + std::to_string(s.flow_dt) +
+                         " s and h_z = " + std::to_string(h_z) + " m gives " +
+                         std::to_string(courant) + ": shorten [run] flow_time_step to " +
+                         std::to_string(h_z / fastest) + " s or less");
   if (top.has("coupling")) {
     const Reader c = top.table("coupling");
     g.drag =
@@ -182,7 +209,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   }
   read_species(top, s);
   read_placement(top, s);
-  if (s.gas) read_gas(top, s);
+  // A scene with gas = false may keep its [gas] and [coupling] tables: checked, not built.
+  if (s.gas || top.has("gas")) read_gas(top, s);
   read_output(top, s);
   top.finish();  // unknown keys, with suggestions
 

@@ -33,60 +33,89 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   if (scene_.droplets)
     throw InputError(scene_.file, "[effects] droplets",
                      "droplets are not available in this version yet (granulate, issue 10)");
-  if (scene_.collisions == Collisions::kHard)
-    throw InputError(scene_.file, "[effects] collisions",
-                     "\"hard\" is not available in this version yet (issue 5); use \"soft\"");
-  if (scene_.gas)
-    throw InputError(scene_.file, "[effects] gas",
-                     "the gas phase is not available in this version yet (issues 3, 6); set gas = "
-                     "false for a DEM-only run");
   particles_ = place_particles(scene_);
   table_ = std::make_unique<ContactTable>(thesis_contact_table(scene_.k_n));
-  std::vector<int> species_material;
   for (const SpeciesSpec& sp : scene_.species) {
     try {
-      species_material.push_back(table_->material(sp.material));
+      species_material_.push_back(table_->material(sp.material));
     } catch (const InputError& e) {
       throw InputError(scene_.file, "[[species]] " + sp.name + ": material", e.what());
     }
   }
-  BoxWalls box;
   try {
-    box = make_walls(scene_, *table_);
+    box_ = make_walls(scene_, *table_);
   } catch (const InputError& e) {
     throw InputError(scene_.file, "[walls]", e.what());
   }
-  SoftSphereSettings settings;
-  settings.steps_per_contact = scene_.steps_per_contact;
-  settings.skin = scene_.skin;
-  settings.max_overlap_fraction = scene_.max_overlap;
-  settings.gravity = scene_.gravity ? Vec3{0, 0, -9.81} : Vec3{0, 0, 0};
-  settings.pair_contacts = scene_.collisions == Collisions::kSoft;
-  soft_ = std::make_unique<SoftSphereSolver>(particles_, box, *table_, species_material, settings);
+  build_collisions();
+  if (scene_.gas) gas_ = std::make_unique<GasPhase>(scene_, particles_);
   total_steps_ = static_cast<std::int64_t>(std::llround(scene_.duration / scene_.flow_dt));
 }
 
+void Simulation::build_collisions() {
+  const Vec3 gravity = scene_.gravity ? Vec3{0, 0, -9.81} : Vec3{0, 0, 0};
+  try {
+    if (scene_.collisions == Collisions::kHard) {
+      HardSphereSettings settings;
+      settings.gravity = gravity;
+      auto hard = std::make_unique<HardSphereSolver>(particles_, box_, *table_, species_material_,
+                                                     settings);
+      hard_ = hard.get();
+      collisions_ = std::move(hard);
+      hard_collisions_before_ = hard_->counters().collisions;
+      return;
+    }
+    SoftSphereSettings settings;
+    settings.steps_per_contact = scene_.steps_per_contact;
+    settings.skin = scene_.skin;
+    settings.max_overlap_fraction = scene_.max_overlap;
+    settings.gravity = gravity;
+    settings.pair_contacts = scene_.collisions == Collisions::kSoft;
+    auto soft =
+        std::make_unique<SoftSphereSolver>(particles_, box_, *table_, species_material_, settings);
+    soft_ = soft.get();
+    collisions_ = std::move(soft);
+  } catch (const InputError& e) {
+    throw InputError(scene_.file, "[effects] collisions", e.what());
+  }
+}
+
+void Simulation::restart_collisions() {
+  if (hard_ == nullptr) return;
+  hard_ = nullptr;
+  collisions_.reset();
+  build_collisions();
+}
+
 void Simulation::step() {
-  // Gas and coupling stages join here when the scene declares gas (issues 3, 6).
+  collisions_->set_gravity_forces();
+  if (gas_) gas_->step(particles_, stages_);  // adds the gas forces to external_force
   const auto t0 = Clock::now();
-  soft_->advance(scene_.flow_dt);
+  collisions_->advance(scene_.flow_dt);
   stages_.particles.seconds += seconds_since(t0);
   ++stages_.particles.calls;
+  if (hard_) {
+    hard_collisions_last_ = hard_->counters().collisions - hard_collisions_before_;
+    hard_collisions_before_ = hard_->counters().collisions;
+  }
   ++step_;
 }
 
-std::string Simulation::describe() const {
-  std::string out =
-      "dpm-run: " + scene_.file + (scene_.title.empty() ? "" : " — " + scene_.title) +
-      "\n  effects: gas " + (scene_.gas ? "on" : "off") + ", collisions " +
-      collisions_name(scene_.collisions) + ", gravity " + (scene_.gravity ? "on" : "off") +
-      ", droplets off\n  " + soft_->describe() + "\n  flow step " + std::to_string(scene_.flow_dt) +
-      " s, " + std::to_string(total_steps_) + " steps to " + std::to_string(scene_.duration) + " s";
-  return out;
+std::int64_t Simulation::contacts() const {
+  if (soft_) return soft_->contacts();
+  return static_cast<std::int64_t>(hard_collisions_last_);
 }
 
-double Simulation::kinetic_energy() const {
-  return soft_->kinetic_energy();
+std::string Simulation::describe() const {
+  std::string out = "dpm-run: " + scene_.file + (scene_.title.empty() ? "" : " — " + scene_.title) +
+                    "\n  effects: gas " + (scene_.gas ? "on" : "off") + ", collisions " +
+                    collisions_name(scene_.collisions) + ", gravity " +
+                    (scene_.gravity ? "on" : "off") + ", droplets off\n  " +
+                    collisions_->describe() + (gas_ ? "\n  " + gas_->describe() : std::string()) +
+                    "\n  flow step " + std::to_string(scene_.flow_dt) + " s, " +
+                    std::to_string(total_steps_) + " steps to " + std::to_string(scene_.duration) +
+                    " s";
+  return out;
 }
 
 }  // namespace sfb::dpm

@@ -167,8 +167,7 @@ TEST(Interface, HardAndSoftRunBehindParticleCollisions) {
   ss.gravity = {0, 0, 0};
   ss.steps_per_contact = 200;
   HardSphereSolver hard(hard_state, tall_box(), elastic(), {0}, hs);
-  SoftSphereSolver soft_solver(soft_state, tall_box(), elastic(), {0}, ss);
-  CollisionModelOf<SoftSphereSolver> soft(soft_solver);
+  SoftSphereSolver soft(soft_state, tall_box(), elastic(), {0}, ss);
   const double e0 = hard.kinetic_energy();
   for (ParticleCollisions* model :
        {static_cast<ParticleCollisions*>(&hard), static_cast<ParticleCollisions*>(&soft)}) {

@@ -90,13 +90,8 @@ TEST(Scene, RefusesWithFileLineAndKey) {
 }
 
 TEST(Scene, DeclaredButUnbuiltEffectsAreRefusedBeforeRunning) {
-  const Scene a = load_scene(std::string(SFB_SOURCE_DIR) + "/scenes/pseudo2d_case_A.toml");
-  try {
-    Simulation sim(a);
-    FAIL();
-  } catch (const sfb::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gas phase is not available"), std::string::npos);
-  }
+  const std::string e = error_of(replace(kSmall, "gas = false", "gas = false\ndroplets = true"));
+  EXPECT_NE(e.find("droplets are not available"), std::string::npos) << e;
 }
 
 // collisions = "none": no neighbour list is ever built and no pair is evaluated; without gas

@@ -18,6 +18,16 @@ namespace sfb::dpm {
 struct CouplingResult {
   std::vector<Vec3> drag;  // N, drag force on each particle, V beta/eps_p (u_f - v_p) (3.13)
   Vec3 total;              // N, sum of drag: what the gas loses
+  std::vector<double> coefficient;  // kg s-1, V beta / eps_p of each particle
+  std::vector<double> reynolds;     // Re_p of each particle (3.9)
+  // The particles' stencils on the cells and the three face lattices, for forces().
+  std::array<StencilSet, 4> stencils;
+};
+
+// The gas forces on each particle over a flow step (3.13): drag and -V grad p.
+struct GasForces {
+  std::vector<Vec3> drag, pressure;  // N
+  Vec3 total_drag;                   // N: what the gas lost to the particles
 };
 
 class GasCoupling {
@@ -28,9 +38,16 @@ class GasCoupling {
   // and the gas state, and returns each particle's drag force.
   CouplingResult map(const ParticleState& p, const GasState& gas, GasSources& sources) const;
 
+  // After the gas step: drag c_i (u_f(x_i) - v_i) with the coefficients c_i of map(), the ones
+  // the gas took implicitly, so the gas loses exactly what the particles gain; and the
+  // pressure-gradient force -V_i grad p, grad p on the faces interpolated with the same weights.
+  // The particles must not have moved since map().
+  GasForces forces(const ParticleState& p, const GasState& gas, const CouplingResult& mapped) const;
+
  private:
   // A gas face array (n + 1 along its axis) as the mapping's interior faces (n - 1), and back.
   std::vector<double> interior(int axis, const std::vector<double>& faces) const;
+  std::vector<double> faces(int axis, const std::vector<double>& interior) const;
   const Mapping& mapping_;
   const StaggeredGrid& grid_;
   DragLaw drag_;

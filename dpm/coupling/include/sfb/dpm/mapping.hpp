@@ -47,6 +47,26 @@ struct Stencil {
   std::vector<double> weight;
 };
 
+// The stencils of many particles on one lattice, one after the other: particle p's nodes and
+// weights are node[start[p] .. start[p+1]) and weight[...]. Computed once per flow step and
+// used for every quantity mapped with it.
+struct StencilSet {
+  std::vector<std::size_t> start;
+  std::vector<int> node;
+  std::vector<double> weight;
+  std::size_t size() const { return start.empty() ? 0 : start.size() - 1; }
+  double interpolate(const std::vector<double>& field, std::size_t p) const {
+    double v = 0;
+    for (std::size_t q = start[p]; q < start[p + 1]; ++q)
+      v += weight[q] * field[static_cast<std::size_t>(node[q])];
+    return v;
+  }
+  void distribute(std::vector<double>& field, std::size_t p, double value) const {
+    for (std::size_t q = start[p]; q < start[p + 1]; ++q)
+      field[static_cast<std::size_t>(node[q])] += weight[q] * value;
+  }
+};
+
 class Mapping {
  public:
   // InputError if Hoomans' method is asked for cells smaller than a particle.
@@ -55,6 +75,8 @@ class Mapping {
   // Node count of a lattice and the linear index of node (i, j, k) in it.
   std::array<int, 3> nodes(Lattice l) const;
   void stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const;
+  void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p, Lattice l,
+                StencilSet& out) const;
 
   // eps_f per cell: 1 - sum_i w_ij V_i / V_cell (3.45, 3.48).
   std::vector<double> porosity(const std::vector<Vec3>& x, const std::vector<double>& d) const;

@@ -92,7 +92,7 @@ class HardSphereSolver final : public ParticleCollisions {
 
   std::string describe() const override;
   // External forces: gravity m g plus what the caller adds to external_force afterwards.
-  void set_gravity_forces();
+  void set_gravity_forces() override;
   // Events to the end of a flow step of `duration` (see the top of this file). The particle
   // state is written only at the end, so a step that stops with an error leaves the state of
   // its start. Slots may be re-sorted by cell at the start of a step (`id` stays).

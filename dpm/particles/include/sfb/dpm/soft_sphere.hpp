@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sfb/dpm/box_walls.hpp"
+#include "sfb/dpm/collision_model.hpp"
 #include "sfb/dpm/contact_table.hpp"
 #include "sfb/dpm/neighbor_list.hpp"
 #include "sfb/dpm/particle_state.hpp"
@@ -30,7 +31,7 @@ struct SoftSphereCounters {
   std::uint64_t steps = 0, rebuilds = 0, pair_evaluations = 0;
 };
 
-class SoftSphereSolver {
+class SoftSphereSolver final : public ParticleCollisions {
  public:
   // `species_material[s]` is the material of species s in `table`.
   SoftSphereSolver(ParticleState& particles, const BoxWalls& box, const ContactTable& table,
@@ -38,16 +39,16 @@ class SoftSphereSolver {
 
   double time_step() const { return dt_; }
   double contact_time() const { return t_contact_; }  // shortest, over all contact classes
-  std::string describe() const;  // the start-up report: contact time, dt_soft, N
+  std::string describe() const override;  // the start-up report: contact time, dt_soft, N
 
   // External forces: gravity m g plus what the caller adds to external_force afterwards.
-  void set_gravity_forces();
+  void set_gravity_forces() override;
   // One velocity-Verlet sub-step of dt_soft.
   void step();
   // Sub-steps to the end of a flow step of `duration` (the last one shortened to fit).
-  void advance(double duration);
+  void advance(double duration) override;
 
-  double kinetic_energy() const;  // translational + rotational, J
+  double kinetic_energy() const override;  // translational + rotational, J
   // Elastic energy stored in the normal and tangential springs of the current contacts, J.
   double spring_energy() const;
   int contacts() const;  // pairs in contact after the last force evaluation

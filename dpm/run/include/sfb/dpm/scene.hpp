@@ -40,7 +40,8 @@ struct GasSpec {
   double temperature = 313.15, pressure = 101325, viscosity = 1.9e-5;  // K, Pa, Pa s
   double molar_mass = 0.02896;                                         // kg/mol (air)
   std::vector<InflowSpec> inflow;
-  double probe_height = 0.01;  // m above the distributor
+  std::array<bool, 6> free_slip{};  // per wall x-, x+, y-, y+, z- (the distributor), z+
+  Vec3 probe;  // m, the pressure probe (default: mid-width, mid-depth, 0.01 m up; thesis 4.2.2)
   std::string drag = "koch-hill", kernel = "cube";
   double cube_ratio = 5;
 };

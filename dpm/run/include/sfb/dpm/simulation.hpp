@@ -1,12 +1,15 @@
 #pragma once
 // The run loop, assembled from what a scene declares (DESIGN.md §3): an effect that is off is
-// not built — no neighbour search without collisions, no flow solve without gas.
+// not built — no neighbour search without collisions, no flow solve and no mapping without gas.
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "sfb/dpm/collision_model.hpp"
 #include "sfb/dpm/contact_table.hpp"
+#include "sfb/dpm/gas_phase.hpp"
+#include "sfb/dpm/hard_sphere.hpp"
 #include "sfb/dpm/particle_state.hpp"
 #include "sfb/dpm/scene.hpp"
 #include "sfb/dpm/soft_sphere.hpp"
@@ -29,7 +32,9 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // One flow step of scene.flow_dt: (gas and coupling when declared), then the particles.
+  // One flow step of scene.flow_dt (thesis Fig. 3.5): with gas, the particles mapped onto the
+  // grid, the gas solved and its forces mapped back; then the particles advanced to the end
+  // of the step with those forces and gravity held constant.
   void step();
   bool done() const { return step_ >= total_steps_; }
 
@@ -41,20 +46,36 @@ class Simulation {
   ParticleState& particles() { return particles_; }
   StageTimes& stages() { return stages_; }
   const StageTimes& stages() const { return stages_; }
-  // The particle solver: soft-sphere contacts, or walls only for collisions = "none".
-  const SoftSphereSolver* soft_spheres() const { return soft_.get(); }
-  SoftSphereSolver* soft_spheres() { return soft_.get(); }
+  // The particle model: soft spheres (also for collisions = "none": walls only) or hard.
+  const SoftSphereSolver* soft_spheres() const { return soft_; }
+  SoftSphereSolver* soft_spheres() { return soft_; }
+  const HardSphereSolver* hard_spheres() const { return hard_; }
+  // The gas phase, or null when the scene has no gas.
+  const GasPhase* gas() const { return gas_.get(); }
+  GasPhase* gas() { return gas_.get(); }
   std::string describe() const;  // the start-up report
-  double kinetic_energy() const;
+  double kinetic_energy() const { return collisions_->kinetic_energy(); }
+  // Contacts (soft) or collisions in the last flow step (hard).
+  std::int64_t contacts() const;
 
-  // For restarts: continue from a checkpoint's step count.
+  // For restarts: continue from a checkpoint's step count; hard spheres set up anew from the
+  // particle state (their event calendar is not checkpointed).
   void set_steps(std::int64_t s) { step_ = s; }
+  void restart_collisions();
 
  private:
+  void build_collisions();
+
   Scene scene_;
   ParticleState particles_;
   std::unique_ptr<ContactTable> table_;
-  std::unique_ptr<SoftSphereSolver> soft_;
+  std::vector<int> species_material_;
+  BoxWalls box_;
+  std::unique_ptr<ParticleCollisions> collisions_;
+  SoftSphereSolver* soft_ = nullptr;
+  HardSphereSolver* hard_ = nullptr;
+  std::uint64_t hard_collisions_before_ = 0, hard_collisions_last_ = 0;
+  std::unique_ptr<GasPhase> gas_;
   StageTimes stages_;
   std::int64_t step_ = 0, total_steps_ = 0;
 };

@@ -28,6 +28,10 @@ class PressureProbes {
   // returns whether it did. Call after each step (and once before the first for t = 0).
   bool sample(const GasSolver& gas);
 
+  // Replaces the samples taken so far (a restart continues the record of the run it resumes).
+  void restore(std::vector<std::int64_t> steps, std::vector<double> times,
+               std::vector<std::vector<double>> values);
+
   const std::vector<PressureProbe>& probes() const { return probes_; }
   double sample_rate() const { return rate_; }
   std::int64_t stride() const { return stride_; }  // time steps per sample

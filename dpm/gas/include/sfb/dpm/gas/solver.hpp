@@ -97,6 +97,9 @@ class GasSolver {
   // Sets a face velocity field (e.g. an initial condition); boundary faces keep the boundary
   // values, mass fluxes follow.
   void set_velocity(int axis, const std::vector<double>& values);
+  // Continues from a state this solver wrote (checkpoints): the fields, the time and the step
+  // count; the next step is then the one an uninterrupted run would have taken.
+  void restore(const GasState& state, double time, std::int64_t steps);
 
   // Advances the gas by one time step with the particles' porosity and drag.
   StepReport step(const GasSources& sources);

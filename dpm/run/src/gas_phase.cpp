@@ -1,0 +1,139 @@
+#include "sfb/dpm/gas_phase.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "sfb/core/error.hpp"
+#include "sfb/dpm/simulation.hpp"
+
+namespace sfb::dpm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+StaggeredGrid scene_grid(const Scene& s) {
+  Point3 h;
+  for (int a = 0; a < 3; ++a) h[a] = s.size[a] / s.cells[static_cast<std::size_t>(a)];
+  return StaggeredGrid(s.cells, h);
+}
+
+GasBoundaries scene_boundaries(const Scene& s) {
+  const GasSpec& g = *s.gas_spec;
+  GasBoundaries b;
+  for (std::size_t w = 0; w < 6; ++w) b.walls[w] = g.free_slip[w] ? Slip::free_slip : Slip::no_slip;
+  b.outlet_pressure = g.pressure;
+  for (std::size_t i = 0; i < g.inflow.size(); ++i) {
+    const InflowSpec& f = g.inflow[i];
+    InflowSection sec;
+    sec.name = "inflow " + std::to_string(i + 1);
+    sec.x_min = f.x_min, sec.x_max = f.x_max, sec.y_min = 0, sec.y_max = s.size.y;
+    sec.superficial_velocity = f.velocity;
+    if (f.ramp > 0) sec.ramp = Ramp{0, 0, f.ramp};
+    b.inflow.push_back(sec);
+  }
+  return b;
+}
+
+GasProperties scene_gas(const Scene& s) {
+  GasProperties p;
+  p.viscosity = s.gas_spec->viscosity;
+  p.molar_mass = s.gas_spec->molar_mass;
+  p.temperature = s.gas_spec->temperature;
+  return p;
+}
+
+GasSolverOptions scene_options(const Scene& s) {
+  GasSolverOptions o;
+  o.time_step = s.flow_dt;
+  o.gravity = s.gravity ? Point3{0, 0, -9.81} : Point3{0, 0, 0};
+  return o;
+}
+
+GridGeometry scene_geometry(const Scene& s) {
+  GridGeometry g;
+  g.cells = s.cells;
+  for (int a = 0; a < 3; ++a) g.spacing[a] = s.size[a] / s.cells[static_cast<std::size_t>(a)];
+  return g;
+}
+
+double largest_diameter(const ParticleState& p) {
+  double d = 0;
+  for (double r : p.radius) d = std::max(d, 2 * r);
+  return d;
+}
+
+// The parts refuse bad input without knowing the scene: name it and the table.
+template <class Make>
+auto scene_part(const Scene& s, const char* table, Make make) {
+  try {
+    return make();
+  } catch (const InputError& e) {
+    throw InputError(s.file, table, e.what());
+  }
+}
+
+}  // namespace
+
+GasPhase::GasPhase(const Scene& scene, const ParticleState& particles)
+    : scene_(scene),
+      gas_(scene_part(scene, "[gas]",
+                      [&] {
+                        return GasSolver(scene_grid(scene), scene_boundaries(scene),
+                                         scene_gas(scene), scene_options(scene));
+                      })),
+      mapping_(scene_part(scene, "[coupling] kernel",
+                          [&] {
+                            return Mapping(
+                                parse_kernel(scene.gas_spec->kernel, scene.gas_spec->cube_ratio),
+                                scene_geometry(scene), largest_diameter(particles));
+                          })),
+      coupling_(mapping_, gas_.grid(), find_drag_law(scene.gas_spec->drag),
+                scene.gas_spec->viscosity),
+      probes_(scene_part(scene, "[output] pressure", [&] {
+        const Vec3 x = scene.gas_spec->probe;
+        return PressureProbes({{"pressure_drop", {x.x, x.y, x.z}}}, scene.output.pressure_rate,
+                              gas_);
+      })) {
+  // Start from rest with the particles' porosity, so the first step sees the bed.
+  coupling_.map(particles, gas_.state(), sources_);
+  gas_.reset(sources_);
+  probes_.sample(gas_);
+}
+
+void GasPhase::step(ParticleState& particles, StageTimes& times) {
+  auto t0 = Clock::now();
+  const CouplingResult mapped = coupling_.map(particles, gas_.state(), sources_);
+  times.mapping.seconds += seconds_since(t0);
+  t0 = Clock::now();
+  report_ = gas_.step(sources_);
+  probes_.sample(gas_);
+  times.gas.seconds += seconds_since(t0);
+  ++times.gas.calls;
+  t0 = Clock::now();
+  const GasForces f = coupling_.forces(particles, gas_.state(), mapped);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    particles.external_force[i] += f.drag[i] + f.pressure[i];
+  total_drag_ = f.total_drag;
+  reynolds_ = mapped.reynolds;
+  times.mapping.seconds += seconds_since(t0);
+  ++times.mapping.calls;
+}
+
+std::string GasPhase::describe() const {
+  const StaggeredGrid& g = gas_.grid();
+  const GasSpec& s = *scene_.gas_spec;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "gas: %d x %d x %d cells of %.4g x %.4g x %.4g m, %zu inflow sections, drag %s, "
+                "kernel %s (a = %g), pressure probe at (%.4g, %.4g, %.4g) m, %g Hz",
+                g.n(0), g.n(1), g.n(2), g.h(0), g.h(1), g.h(2), s.inflow.size(), s.drag.c_str(),
+                s.kernel.c_str(), s.cube_ratio, s.probe.x, s.probe.y, s.probe.z,
+                probes_.sample_rate());
+  return buf;
+}
+
+}  // namespace sfb::dpm
