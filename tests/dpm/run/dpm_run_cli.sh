@@ -80,6 +80,28 @@ check "a killed run leaves a readable partial file" "h5ls killed.h5.partial/part
 OMP_NUM_THREADS=1 "$bin/dpm-run" -q small.toml -o killed.h5 --restart
 check "killed then restarted equals the uninterrupted run" "same full.h5 killed.h5"
 
+# With gas: 1 and 2 threads identical; interrupted and restarted identical, pressure signal,
+# fields and their averages included.
+sed -e 's/duration = "0.5 s"/duration = "0.16 s"/' -e 's/average_after = "0.2 s"/average_after = "0.05 s"/' \
+  -e 's/^\[output\]/[output]\ncheckpoint_every = "0.04 s"/' "$2/small_spout.toml" >spout.toml
+same_gas() {
+  same "$1" "$2" && for g in /observables/pressure_drop /fields /observables/particle_reynolds_distribution; do
+    h5diff -q "$1" "$2" $g $g >/dev/null 2>&1 || return 1
+  done
+}
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q spout.toml -o gas_full.h5
+check "gas run writes pressure drop and fields" "h5ls gas_full.h5/observables/pressure_drop >/dev/null && h5ls gas_full.h5/fields/porosity_mean >/dev/null"
+OMP_NUM_THREADS=2 "$bin/dpm-run" -q spout.toml -o gas_two.h5
+check "gas run: 1 and 2 threads identical" "same_gas gas_full.h5 gas_two.h5"
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q spout.toml -o gas_cut.h5 &
+pid=$!
+await_checkpoint $pid gas_cut.h5.checkpoint.h5
+kill -INT $pid
+wait $pid
+check "gas run interrupted" "h5dump -d /parameters/status gas_cut.h5 2>/dev/null | grep -q interrupted"
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q spout.toml -o gas_cut.h5 --restart
+check "gas run: restarted equals uninterrupted" "same_gas gas_full.h5 gas_cut.h5"
+
 # Bad input: exit 2, nothing written.
 sed 's/count = 300/count = 300\nshape = "cube"/' small.toml >bad.toml
 "$bin/dpm-run" -q bad.toml -o bad.h5 2>err.txt
