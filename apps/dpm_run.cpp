@@ -113,8 +113,10 @@ int run(const Options& o, const std::string& command_line) {
   std::printf("dpm-run: %s -> %s (%s)\n", o.scene.c_str(), out.path().c_str(),
               status_line(sim, wall()).c_str());
   const StageTimes& st = sim.stages();
-  std::printf("  stages: particles %.2f s, gas %.2f s, mapping %.2f s, output %.2f s\n",
-              st.particles.seconds, st.gas.seconds, st.mapping.seconds, st.output.seconds);
+  std::printf(
+      "  stages: particles %.2f s, gas %.2f s, mapping %.2f s, droplets %.2f s, output %.2f s\n",
+      st.particles.seconds, st.gas.seconds, st.mapping.seconds, st.droplets.seconds,
+      st.output.seconds);
   return kExitOk;
 }
 

@@ -11,4 +11,4 @@ add_library(sfb_dpm_run
 add_library(sfb::dpm_run ALIAS sfb_dpm_run)
 target_include_directories(sfb_dpm_run PUBLIC include)
 target_link_libraries(sfb_dpm_run PUBLIC sfb::dpm_particles sfb::dpm_hard sfb::dpm_gas
-                                          sfb::dpm_coupling sfb::schema sfb::core)
+                                          sfb::dpm_coupling sfb::granulation sfb::schema sfb::core)

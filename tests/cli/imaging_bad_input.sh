@@ -7,26 +7,8 @@ bin=$1
 make_bed=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fail=0
-pass=0
-
-expect() {  # expect TOOL STATUS PATTERN -- ARGS...
-  local tool=$1 want=$2 pattern=$3
-  shift 4
-  local err status
-  err=$("$bin/$tool" "$@" 2>&1 >/dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$err"; then
-    echo "FAIL: $tool $* -> status $status (want $want), stderr: $err"
-    fail=$((fail + 1))
-  elif [ "$want" -ne 0 ] && ls "$dir"/out* >/dev/null 2>&1; then
-    echo "FAIL: $tool $* left output behind: $(ls "$dir")"
-    fail=$((fail + 1))
-  else
-    pass=$((pass + 1))
-  fi
-  rm -f "$dir"/out*
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_lib.sh"
+expect() { expect_tool "$@"; }  # expect TOOL STATUS PATTERN -- ARGS...
 
 pgm() {  # pgm FILE WIDTH HEIGHT: a random 8-bit grey image
   { printf 'P5\n%d %d\n255\n' "$2" "$3"; head -c $(($2 * $3)) /dev/urandom; } >"$1"

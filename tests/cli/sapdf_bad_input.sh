@@ -5,26 +5,8 @@ set -u
 bin=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fail=0
-pass=0
-
-expect() {  # expect STATUS PATTERN -- ARGS...
-  local want=$1 pattern=$2
-  shift 3
-  local err status
-  err=$("$bin/sapdf" "$@" 2>&1 >/dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$err"; then
-    echo "FAIL: sapdf $* -> status $status (want $want), stderr: $err"
-    fail=$((fail + 1))
-  elif [ "$want" -ne 0 ] && ls "$dir"/out* >/dev/null 2>&1; then
-    echo "FAIL: sapdf $* left output behind: $(ls "$dir")"
-    fail=$((fail + 1))
-  else
-    pass=$((pass + 1))
-  fi
-  rm -f "$dir"/out*
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_lib.sh"
+expect() { expect_tool sapdf "$@"; }  # expect STATUS PATTERN -- ARGS...
 
 : >"$dir/empty.csv"
 printf 'time,dp\n0,1\n0.001,abc\n' >"$dir/text.csv"

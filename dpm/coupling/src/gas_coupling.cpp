@@ -58,7 +58,7 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
   }
   CouplingResult r;
   // One stencil per particle and lattice, used for every quantity below and in forces().
-  for (int l = 0; l < 4; ++l) mapping_.stencils(x, d, static_cast<Lattice>(l), r.stencils[l]);
+  mapping_.stencils(x, d, r.stencils);
   const StencilSet& cells = r.stencils[0];
 
   // Porosity (3.48).
@@ -83,7 +83,12 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
   r.drag.resize(np);
   r.coefficient.resize(np);
   r.reynolds.resize(np);
-  for (std::size_t i = 0; i < np; ++i) {
+  // The drag coefficient of each particle from its own stencils (in parallel), then the
+  // reaction distributed in particle order (serial, so sums do not depend on the threads).
+  const auto n = static_cast<long>(np);
+#pragma omp parallel for schedule(static) if (np >= kParallelParticles)
+  for (long k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     DragInput in;
     in.d_p = d[i];
     in.mu_f = viscosity_;
@@ -97,10 +102,12 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
     const Vec3 slip = uf - p.velocity[i];
     in.slip = norm(slip);
     const double volume = M_PI / 6 * d[i] * d[i] * d[i];
-    const double c = volume * drag_(in);  // V beta / eps_p, kg s-1
-    r.coefficient[i] = c;
+    r.coefficient[i] = volume * drag_(in);  // V beta / eps_p, kg s-1
     r.reynolds[i] = particle_reynolds(in);
-    r.drag[i] = c * slip;
+    r.drag[i] = r.coefficient[i] * slip;
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const double c = r.coefficient[i];
     r.total += r.drag[i];
     for (int a = 0; a < 3; ++a) {
       const auto A = static_cast<std::size_t>(a);
@@ -142,7 +149,10 @@ GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
   GasForces f;
   f.drag.resize(np);
   f.pressure.resize(np);
-  for (std::size_t i = 0; i < np; ++i) {
+  const auto n = static_cast<long>(np);
+#pragma omp parallel for schedule(static) if (np >= kParallelParticles)
+  for (long k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     const double d = 2 * p.radius[i];
     const double volume = M_PI / 6 * d * d * d;
     Vec3 uf, gp;
@@ -157,8 +167,8 @@ GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
     }
     f.drag[i] = mapped.coefficient[i] * (uf - p.velocity[i]);
     f.pressure[i] = -volume * gp;
-    f.total_drag += f.drag[i];
   }
+  for (std::size_t i = 0; i < np; ++i) f.total_drag += f.drag[i];
   return f;
 }
 

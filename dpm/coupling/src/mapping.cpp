@@ -1,5 +1,16 @@
 #include "sfb/dpm/mapping.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#else
+inline int omp_get_num_threads() {
+  return 1;
+}
+inline int omp_get_thread_num() {
+  return 0;
+}
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -139,17 +150,56 @@ void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
       }
 }
 
-void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p, Lattice l,
-                       StencilSet& out) const {
-  out.start.assign(1, 0);
-  out.node.clear();
-  out.weight.clear();
-  thread_local Stencil s;
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    stencil(x[p], d_p[p], l, s);
-    out.node.insert(out.node.end(), s.node.begin(), s.node.end());
-    out.weight.insert(out.weight.end(), s.weight.begin(), s.weight.end());
-    out.start.push_back(out.node.size());
+void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
+                       std::array<StencilSet, 4>& out) const {
+  // Each thread fills the stencils of one contiguous block of particles; the blocks are then
+  // joined in order, so the result does not depend on the thread count. A particle's 1-D
+  // weights are computed once per axis for cells and for faces: the face lattice of axis a
+  // uses the face weights along a and the cell weights along the other two.
+  const std::size_t np = x.size();
+  std::vector<std::array<StencilSet, 4>> blocks;
+#pragma omp parallel if (np >= kParallelParticles)
+  {
+#pragma omp single
+    blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = np * t / blocks.size(), end = np * (t + 1) / blocks.size();
+    std::array<StencilSet, 4>& b = blocks[t];
+    for (StencilSet& set : b) set.start.assign(1, 0);
+    std::vector<std::pair<int, double>> cell_w[3], face_w[3];
+    for (std::size_t p = begin; p < end; ++p) {
+      for (int a = 0; a < 3; ++a) {
+        weights_1d(a, x[p][a], d_p[p], false, cell_w[a]);
+        weights_1d(a, x[p][a], d_p[p], true, face_w[a]);
+      }
+      for (int l = 0; l < 4; ++l) {
+        const std::array<int, 3> n = nodes(static_cast<Lattice>(l));
+        const auto& wx = l == 1 ? face_w[0] : cell_w[0];
+        const auto& wy = l == 2 ? face_w[1] : cell_w[1];
+        const auto& wz = l == 3 ? face_w[2] : cell_w[2];
+        StencilSet& set = b[static_cast<std::size_t>(l)];
+        for (const auto& [k, w_z] : wz)
+          for (const auto& [j, w_y] : wy)
+            for (const auto& [i, w_x] : wx) {
+              set.node.push_back((k * n[1] + j) * n[0] + i);
+              set.weight.push_back(w_x * w_y * w_z);
+            }
+        set.start.push_back(set.node.size());
+      }
+    }
+  }
+  for (std::size_t l = 0; l < 4; ++l) {
+    StencilSet& o = out[l];
+    o.start.assign(1, 0);
+    o.node.clear();
+    o.weight.clear();
+    for (const auto& block : blocks) {
+      const StencilSet& b = block[l];
+      const std::size_t offset = o.node.size();
+      for (std::size_t k = 1; k < b.start.size(); ++k) o.start.push_back(offset + b.start[k]);
+      o.node.insert(o.node.end(), b.node.begin(), b.node.end());
+      o.weight.insert(o.weight.end(), b.weight.begin(), b.weight.end());
+    }
   }
 }
 

@@ -140,6 +140,8 @@ void SoftSphereSolver::report_outside() const {
 void SoftSphereSolver::rebuild_neighbors() {
   neighbors_.rebuild(p_, box_, wall_history_, species_class_,
                      static_cast<int>(species_material_.size()));
+  radius_at_build_ = p_.radius;
+  growth_ = 0;
   slab_worst_.assign(neighbors_.slabs(), {});
   slab_contacts_.assign(neighbors_.slabs(), 0);
 }
@@ -299,6 +301,8 @@ void SoftSphereSolver::restore(Snapshot s) {
   wall_history_ = std::move(s.wall_history);
   counters_ = s.counters;
   forces_valid_ = s.forces_valid;
+  radius_at_build_ = std::move(s.radius_at_build);
+  growth_ = 0;
   slab_worst_.assign(neighbors_.slabs(), {});
   slab_contacts_.assign(neighbors_.slabs(), 0);
 }
@@ -311,7 +315,9 @@ void SoftSphereSolver::step() {
     forces_valid_ = true;
   }
   const double max_d2 = kick_and_drift(dt_);
-  if (pairs && max_d2 > 0.25 * neighbors_.skin() * neighbors_.skin()) rebuild_neighbors();
+  // Two spheres that each moved d closer and grew by g still touch no unlisted partner while
+  // 2 (d + g) <= skin.
+  if (pairs && std::sqrt(max_d2) + growth_ > 0.5 * neighbors_.skin()) rebuild_neighbors();
   forces_and_kick(dt_, 0.5 * dt_);
   ++counters_.steps;
   counters_.rebuilds = neighbors_.rebuilds();
@@ -321,6 +327,11 @@ void SoftSphereSolver::advance(double duration) {
   const auto steps = static_cast<std::int64_t>(std::ceil(duration / dt_ - 1e-9));
   const double saved = dt_;
   dt_ = duration / static_cast<double>(std::max<std::int64_t>(steps, 1));  // fits the flow step
+  // Particles may have grown since the list was built (droplets, granulation): the growth
+  // eats into the skin.
+  if (radius_at_build_.size() == p_.size())
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      growth_ = std::max(growth_, p_.radius[i] - radius_at_build_[i]);
   for (std::int64_t s = 0; s < steps; ++s) step();
   dt_ = saved;
 }

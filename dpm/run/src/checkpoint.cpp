@@ -42,7 +42,7 @@ void arrays(Io&& io, ParticleState& p, SoftSphereSolver::Snapshot& s) {
   io("force", p.force), io("torque", p.torque), io("external_force", p.external_force);
   io("radius", p.radius), io("mass", p.mass), io("inv_mass", p.inv_mass);
   io("inv_inertia", p.inv_inertia), io("species", p.species), io("id", p.id);
-  io("wall_history", s.wall_history);
+  io("wall_history", s.wall_history), io("radius_at_build", s.radius_at_build);
   NeighborList::Snapshot& n = s.neighbors;
   io("nl_cell_start", n.cell_start), io("nl_slab_start", n.slab_start);
   io("nl_row_start", n.row_start), io("nl_neighbor", n.neighbor), io("nl_class", n.pair_class);
@@ -77,6 +77,48 @@ void read_gas(const Group& g, GasSolver& gas) {
               g.dataset("steps").read<std::int64_t>().at(0));
 }
 
+// The droplets in flight, postponed growth and the counters (the injection positions come
+// from a counter-based generator, so nothing else is needed to continue bit for bit).
+void write_droplets(const Group& g, const granulation::DropletSnapshot& d) {
+  const granulation::DropletCounters& c = d.counters;
+  schema::write_vector<std::int64_t>(g, "counters",
+                                     {c.injected, c.absorbed, c.pending, c.removed, c.postponed,
+                                      c.pending_applied, c.clamped, c.substeps, c.flow_steps},
+                                     "1");
+  schema::write_vector(g, "x", d.x, "m");
+  schema::write_vector(g, "y", d.y, "m");
+  schema::write_vector(g, "z", d.z, "m");
+  schema::write_vector(g, "lag", d.lag, "1");
+  schema::write_scalar(g, "start_time", d.start_time, "s");
+  schema::write_vector(g, "pending_id", d.pending_id, "1");
+  schema::write_vector(g, "pending_count", d.pending_count, "1");
+  schema::write_vector(g, "deposited", d.deposited, "1");
+  schema::write_vector(g, "crossings", d.crossings, "1");
+  schema::write_vector<double>(
+      g, "absorbed_momentum",
+      {d.absorbed_momentum[0], d.absorbed_momentum[1], d.absorbed_momentum[2]}, "kg m s-1");
+}
+
+granulation::DropletSnapshot read_droplets(const std::string& path, const Group& g) {
+  granulation::DropletSnapshot d;
+  const std::vector<std::int64_t> c = g.dataset("counters").read<std::int64_t>();
+  const std::vector<double> m = g.dataset("absorbed_momentum").read<double>();
+  if (c.size() != 9 || m.size() != 3)
+    throw InputError(path, "/checkpoint/droplets", "counters[9] and absorbed_momentum[3]");
+  d.counters = {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]};
+  d.x = g.dataset("x").read<double>();
+  d.y = g.dataset("y").read<double>();
+  d.z = g.dataset("z").read<double>();
+  d.lag = g.dataset("lag").read<std::uint8_t>();
+  d.start_time = g.dataset("start_time").read<double>().at(0);
+  d.pending_id = g.dataset("pending_id").read<std::int64_t>();
+  d.pending_count = g.dataset("pending_count").read<std::int64_t>();
+  d.deposited = g.dataset("deposited").read<std::int64_t>();
+  d.crossings = g.dataset("crossings").read<std::int64_t>();
+  d.absorbed_momentum = {m[0], m[1], m[2]};
+  return d;
+}
+
 }  // namespace
 
 std::string checkpoint_path(const Scene& scene) {
@@ -92,6 +134,8 @@ void write_checkpoint(const Simulation& sim, const std::string& path) {
     SoftSphereSolver::Snapshot s;
     if (sim.soft_spheres()) s = sim.soft_spheres()->snapshot();
     if (const GasPhase* gas = sim.gas()) write_gas(g.create_group("gas"), gas->solver());
+    if (const granulation::DropletPhase* d = sim.droplets())
+      write_droplets(g.create_group("droplets"), d->snapshot());
     schema::write_scalar<std::int64_t>(g, "step", sim.steps(), "1");
     schema::write_string(g, "scene", sim.scene().text);
     const NeighborList::Snapshot& n = s.neighbors;
@@ -138,6 +182,10 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
   if (GasPhase* gas = sim.gas()) {
     if (!g.has_group("gas")) throw InputError(path, "/checkpoint/gas", "the gas state");
     read_gas(g.group("gas"), gas->solver());
+  }
+  if (granulation::DropletPhase* d = sim.droplets()) {
+    if (!g.has_group("droplets")) throw InputError(path, "/checkpoint/droplets", "the droplets");
+    d->restore(read_droplets(path, g.group("droplets")));
   }
   sim.set_steps(g.dataset("step").read<std::int64_t>().at(0));
 }

@@ -83,6 +83,8 @@ RunOutput::RunOutput(const Simulation& sim, const std::string& command_line, boo
     contacts_ = std::make_unique<schema::TimeSeries>(
         schema::TimeSeries::create<std::int64_t>(obs, "contacts", {}, "1", energy_->clock()));
   }
+  if (const granulation::DropletPhase* d = sim.droplets(); d && particle_every_ > 0)
+    droplets_ = std::make_unique<granulation::DropletWriter>(obs, *d);
   if (const GasPhase* gas = sim.gas()) {
     pressure_ = std::make_unique<PressureProbeWriter>(obs, gas->probes());
     field_every_ = steps_between(s.output.field_rate, s.flow_dt);
@@ -153,6 +155,7 @@ void RunOutput::record(Simulation& sim) {
     energy_->clock()->tick(step, sim.time());
     energy_->write_current(&e);
     contacts_->write_current(&c);
+    if (droplets_) droplets_->write(step, sim.time(), *sim.droplets());
   }
   if (pressure_) pressure_->write_pending(sim.gas()->probes());
   if (field_every_ > 0 && step % field_every_ == 0)
@@ -190,6 +193,7 @@ void RunOutput::copy_frames(Simulation& sim, const std::string& previous, std::i
       energy_->write_current(&e);
       contacts_->write_current(&c);
     }
+    if (droplets_) droplets_->copy_frames(root.group("observables/droplets"), last_step);
   }
   if (pressure_) {  // the samples so far, so the signal continues without a gap
     PressureProbes& probes = sim.gas()->probes();
@@ -261,7 +265,8 @@ void RunOutput::commit(const Simulation& sim, const std::string& status) {
   const schema::Group st = out_.group("observables/stage_times");
   const StageTimes& t = sim.stages();
   for (auto [name, stage] : {std::pair{"particles", t.particles}, std::pair{"gas", t.gas},
-                             std::pair{"mapping", t.mapping}, std::pair{"output", t.output}}) {
+                             std::pair{"mapping", t.mapping}, std::pair{"droplets", t.droplets},
+                             std::pair{"output", t.output}}) {
     schema::write_scalar(st, std::string(name) + "_seconds", stage.seconds, "s");
     schema::write_scalar<std::int64_t>(st, std::string(name) + "_calls",
                                        static_cast<std::int64_t>(stage.calls), "1");
@@ -274,6 +279,7 @@ void RunOutput::commit(const Simulation& sim, const std::string& status) {
   pressure_.reset();
   fields_.reset();
   reynolds_.reset();
+  droplets_.reset();
   out_.commit();
   schema::write_xdmf_sidecar(out_.path(), true);
 }

@@ -102,6 +102,14 @@ void read_gas(const Reader& top, Scene& s) {
     f.x_max = x[1];
     if (!(0 <= f.x_min && f.x_min < f.x_max && f.x_max <= s.size.x + 1e-12))
       in.fail("x", "expected 0 <= x_min < x_max <= the domain width");
+    f.y_max = s.size.y;
+    if (in.has("y")) {
+      const std::vector<double> y = in.quantities("y", D::kLength, 2);
+      f.y_min = y[0];
+      f.y_max = y[1];
+      if (!(0 <= f.y_min && f.y_min < f.y_max && f.y_max <= s.size.y + 1e-12))
+        in.fail("y", "expected 0 <= y_min < y_max <= the domain depth");
+    }
     f.velocity = in.quantity("velocity", D::kVelocity, Range::non_negative());
     f.ramp = in.quantity("ramp", D::kTime, 0.0, Range::non_negative());
     g.inflow.push_back(f);
@@ -211,6 +219,15 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   read_placement(top, s);
   // A scene with gas = false may keep its [gas] and [coupling] tables: checked, not built.
   if (s.gas || top.has("gas")) read_gas(top, s);
+  if (s.droplets || top.has("droplets")) {
+    if (s.droplets && !s.gas)
+      fx.fail("droplets", "droplets ride on the gas: expected gas = true with droplets = true");
+    double r_min = 1e300;
+    for (const SpeciesSpec& sp : s.species)
+      r_min = std::min(r_min, (sp.diameter - 3 * sp.diameter_sigma) / 2);
+    s.droplet_spec = granulation::read_droplet_spec(top.table("droplets"), r_min,
+                                                    {s.size.x, s.size.y, s.size.z});
+  }
   read_output(top, s);
   top.finish();  // unknown keys, with suggestions
 

@@ -29,10 +29,6 @@ BoxWalls make_walls(const Scene& s, const ContactTable& table) {
 }  // namespace
 
 Simulation::Simulation(const Scene& scene) : scene_(scene) {
-  // Declared but not yet built into this version: refused before anything runs.
-  if (scene_.droplets)
-    throw InputError(scene_.file, "[effects] droplets",
-                     "droplets are not available in this version yet (granulate, issue 10)");
   particles_ = place_particles(scene_);
   table_ = std::make_unique<ContactTable>(thesis_contact_table(scene_.k_n));
   for (const SpeciesSpec& sp : scene_.species) {
@@ -49,6 +45,17 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   }
   build_collisions();
   if (scene_.gas) gas_ = std::make_unique<GasPhase>(scene_, particles_);
+  if (scene_.droplets) {
+    const GasSolver& gas = gas_->solver();
+    try {
+      droplets_ = std::make_unique<granulation::DropletPhase>(
+          *scene_.droplet_spec, gas.grid(), scene_.size,
+          scene_.gravity ? Vec3{0, 0, -9.81} : Vec3{0, 0, 0}, gas.gas(), scene_.seed,
+          scene_.gas_spec->pressure);
+    } catch (const InputError& e) {
+      throw InputError(scene_.file, "[droplets]", e.what());
+    }
+  }
   total_steps_ = static_cast<std::int64_t>(std::llround(scene_.duration / scene_.flow_dt));
 }
 
@@ -90,6 +97,12 @@ void Simulation::restart_collisions() {
 void Simulation::step() {
   collisions_->set_gravity_forces();
   if (gas_) gas_->step(particles_, stages_);  // adds the gas forces to external_force
+  if (droplets_) {
+    const auto t0 = Clock::now();
+    droplets_->step(scene_.flow_dt, time(), particles_, gas_->solver().state());
+    stages_.droplets.seconds += seconds_since(t0);
+    ++stages_.droplets.calls;
+  }
   const auto t0 = Clock::now();
   collisions_->advance(scene_.flow_dt);
   stages_.particles.seconds += seconds_since(t0);
@@ -107,14 +120,15 @@ std::int64_t Simulation::contacts() const {
 }
 
 std::string Simulation::describe() const {
-  std::string out = "dpm-run: " + scene_.file + (scene_.title.empty() ? "" : " — " + scene_.title) +
-                    "\n  effects: gas " + (scene_.gas ? "on" : "off") + ", collisions " +
-                    collisions_name(scene_.collisions) + ", gravity " +
-                    (scene_.gravity ? "on" : "off") + ", droplets off\n  " +
-                    collisions_->describe() + (gas_ ? "\n  " + gas_->describe() : std::string()) +
-                    "\n  flow step " + std::to_string(scene_.flow_dt) + " s, " +
-                    std::to_string(total_steps_) + " steps to " + std::to_string(scene_.duration) +
-                    " s";
+  std::string out = "dpm-run: " + scene_.file + (scene_.title.empty() ? "" : " — " + scene_.title);
+  out += std::string("\n  effects: gas ") + (scene_.gas ? "on" : "off") + ", collisions " +
+         collisions_name(scene_.collisions) + ", gravity " + (scene_.gravity ? "on" : "off") +
+         ", droplets " + (droplets_ ? "on" : "off");
+  out += "\n  " + collisions_->describe();
+  if (gas_) out += "\n  " + gas_->describe();
+  if (droplets_) out += "\n  " + droplets_->describe();
+  out += "\n  flow step " + std::to_string(scene_.flow_dt) + " s, " + std::to_string(total_steps_) +
+         " steps to " + std::to_string(scene_.duration) + " s";
   return out;
 }
 

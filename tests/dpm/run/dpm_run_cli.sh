@@ -102,6 +102,21 @@ check "gas run interrupted" "h5dump -d /parameters/status gas_cut.h5 2>/dev/null
 OMP_NUM_THREADS=1 "$bin/dpm-run" -q spout.toml -o gas_cut.h5 --restart
 check "gas run: restarted equals uninterrupted" "same_gas gas_full.h5 gas_cut.h5"
 
+# With droplets (soft spheres: their restarts are bit for bit): interrupted and restarted
+# identical, the droplet observables included.
+sed -e 's/collisions = "hard"/collisions = "soft"/' -e 's/duration = "0.2 s"/duration = "0.12 s"/' \
+  -e 's/^\[output\]/[output]\ncheckpoint_every = "0.03 s"/' "$2/granulator_small.toml" >gran.toml
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q gran.toml -o gran_full.h5
+check "droplet run writes its observables" "h5ls gran_full.h5/observables/droplets/injected >/dev/null"
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q gran.toml -o gran_cut.h5 &
+pid=$!
+await_checkpoint $pid gran_cut.h5.checkpoint.h5
+kill -INT $pid
+wait $pid
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q gran.toml -o gran_cut.h5 --restart
+check "droplet run: restarted equals uninterrupted" \
+  "same_gas gran_full.h5 gran_cut.h5 && h5diff -q gran_full.h5 gran_cut.h5 /observables/droplets /observables/droplets"
+
 # Bad input: exit 2, nothing written.
 sed 's/count = 300/count = 300\nshape = "cube"/' small.toml >bad.toml
 "$bin/dpm-run" -q bad.toml -o bad.h5 2>err.txt

@@ -177,3 +177,30 @@ TEST(CoupledRun, LoneSphereSettlesToItsTerminalVelocity) {
   EXPECT_NEAR(slip, v_t, 0.01 * v_t)
       << "v_t (Schiller-Naumann) = " << v_t << " m/s, z = " << sim.particles().position[0].z;
 }
+
+// Droplets (thesis 7.2) in the run loop: built only when declared; what the particles gain in
+// mass is what the droplets they absorbed brought, to round-off.
+TEST(CoupledRun, DropletsRunOnlyWhenDeclaredAndTheirMassLandsOnParticles) {
+  Simulation none(parse_scene(kSpout, "small_spout.toml"));
+  for (int s = 0; s < 3; ++s) none.step();
+  EXPECT_EQ(none.droplets(), nullptr);
+  EXPECT_EQ(none.stages().droplets.calls, 0u);
+
+  const std::string granulator =
+      read(std::string(SFB_SOURCE_DIR) + "/scenes/granulator_small.toml");
+  Simulation sim(parse_scene(granulator, "granulator_small.toml"));
+  ASSERT_NE(sim.droplets(), nullptr);
+  double mass0 = 0;
+  for (double m : sim.particles().mass) mass0 += m;
+  for (int s = 0; s < 300; ++s) sim.step();
+  double mass = 0;
+  for (double m : sim.particles().mass) mass += m;
+  const sfb::granulation::DropletCounters& c = sim.droplets()->counters();
+  EXPECT_GT(c.injected, 0);
+  EXPECT_EQ(c.injected, c.absorbed + c.pending + c.removed +
+                            static_cast<std::int64_t>(sim.droplets()->in_flight()));
+  const double gained =
+      static_cast<double>(c.absorbed + c.pending) * sim.droplets()->droplet_mass();
+  EXPECT_NEAR(mass - mass0, gained, 1e-12 * mass0);
+  EXPECT_EQ(sim.stages().droplets.calls, 300u);
+}

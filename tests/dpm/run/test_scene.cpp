@@ -2,6 +2,8 @@
 // does not declare is not built and costs nothing.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "sfb/core/error.hpp"
@@ -32,6 +34,13 @@ diameter = "2.49 mm"
 density = "2526 kg/m3"
 count = 100
 )";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -89,9 +98,17 @@ TEST(Scene, RefusesWithFileLineAndKey) {
             std::string::npos);
 }
 
-TEST(Scene, DeclaredButUnbuiltEffectsAreRefusedBeforeRunning) {
-  const std::string e = error_of(replace(kSmall, "gas = false", "gas = false\ndroplets = true"));
-  EXPECT_NE(e.find("droplets are not available"), std::string::npos) << e;
+TEST(Scene, DropletsWithoutGasOrTheirTableAreRefused) {
+  const std::string no_gas =
+      error_of(replace(kSmall, "gas = false", "gas = false\ndroplets = true"));
+  EXPECT_NE(no_gas.find("expected gas = true with droplets = true"), std::string::npos) << no_gas;
+  const std::string granulator =
+      read_file(std::string(SFB_SOURCE_DIR) + "/scenes/granulator_small.toml");
+  const std::size_t at = granulator.find("[droplets]");
+  ASSERT_NE(at, std::string::npos);
+  const std::string no_table =
+      error_of(granulator.substr(0, at) + granulator.substr(granulator.find("[output]")));
+  EXPECT_NE(no_table.find("droplets"), std::string::npos) << no_table;
 }
 
 // collisions = "none": no neighbour list is ever built and no pair is evaluated; without gas

@@ -47,6 +47,10 @@ struct Stencil {
   std::vector<double> weight;
 };
 
+// Fewer particles than this are mapped on one thread: below it OpenMP's start-up and
+// barriers cost more than they save.
+inline constexpr std::size_t kParallelParticles = 4096;
+
 // The stencils of many particles on one lattice, one after the other: particle p's nodes and
 // weights are node[start[p] .. start[p+1]) and weight[...]. Computed once per flow step and
 // used for every quantity mapped with it.
@@ -75,8 +79,9 @@ class Mapping {
   // Node count of a lattice and the linear index of node (i, j, k) in it.
   std::array<int, 3> nodes(Lattice l) const;
   void stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const;
-  void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p, Lattice l,
-                StencilSet& out) const;
+  // Every particle's stencil on all four lattices (cells, faces x, y, z; index = Lattice).
+  void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
+                std::array<StencilSet, 4>& out) const;
 
   // eps_f per cell: 1 - sum_i w_ij V_i / V_cell (3.45, 3.48).
   std::vector<double> porosity(const std::vector<Vec3>& x, const std::vector<double>& d) const;

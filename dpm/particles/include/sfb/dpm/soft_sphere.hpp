@@ -62,9 +62,10 @@ class SoftSphereSolver final : public ParticleCollisions {
     std::vector<ContactHistory> wall_history;
     SoftSphereCounters counters;
     bool forces_valid = false;
+    std::vector<double> radius_at_build;
   };
   Snapshot snapshot() const {
-    return {neighbors_.snapshot(), wall_history_, counters_, forces_valid_};
+    return {neighbors_.snapshot(), wall_history_, counters_, forces_valid_, radius_at_build_};
   }
   void restore(Snapshot s);
 
@@ -75,6 +76,8 @@ class SoftSphereSolver final : public ParticleCollisions {
   [[noreturn]] void report_outside() const;
 
   ParticleState& p_;
+  std::vector<double> radius_at_build_;  // radii when the neighbour list was built
+  double growth_ = 0;                    // m, the largest growth since then
   BoxWalls box_;
   const ContactTable& table_;
   std::vector<int> species_material_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sfb/dpm/vec3.hpp"
+#include "sfb/granulation/droplet_spec.hpp"
 
 namespace sfb::dpm {
 
@@ -32,6 +33,7 @@ struct PlacementSpec {
 
 struct InflowSpec {
   double x_min = 0, x_max = 0;  // m, the bottom section
+  double y_min = 0, y_max = 0;  // m (default: the whole depth)
   double velocity = 0;          // m s-1, superficial
   double ramp = 0;              // s, linear ramp from 0
 };
@@ -69,6 +71,7 @@ struct Scene {
   std::vector<SpeciesSpec> species;
   PlacementSpec placement;
   std::optional<GasSpec> gas_spec;
+  std::optional<granulation::DropletSpec> droplet_spec;  // [droplets], docs/granulate.md
   OutputSpec output;
 };
 

@@ -13,6 +13,7 @@
 #include "sfb/dpm/particle_state.hpp"
 #include "sfb/dpm/scene.hpp"
 #include "sfb/dpm/soft_sphere.hpp"
+#include "sfb/granulation/droplet_phase.hpp"
 
 namespace sfb::dpm {
 
@@ -23,7 +24,7 @@ struct StageTimes {
     double seconds = 0;
     std::uint64_t calls = 0;
   };
-  Stage particles, gas, mapping, output;
+  Stage particles, gas, mapping, droplets, output;
 };
 
 class Simulation {
@@ -33,8 +34,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   // One flow step of scene.flow_dt (thesis Fig. 3.5): with gas, the particles mapped onto the
-  // grid, the gas solved and its forces mapped back; then the particles advanced to the end
-  // of the step with those forces and gravity held constant.
+  // grid, the gas solved and its forces mapped back; with droplets, the droplets injected,
+  // carried by the new gas field and absorbed (7.2); then the particles advanced to the end of
+  // the step with the gas forces and gravity held constant.
   void step();
   bool done() const { return step_ >= total_steps_; }
 
@@ -50,6 +52,9 @@ class Simulation {
   const SoftSphereSolver* soft_spheres() const { return soft_; }
   SoftSphereSolver* soft_spheres() { return soft_; }
   const HardSphereSolver* hard_spheres() const { return hard_; }
+  // The droplets (thesis 7.2), or null when the scene declares none.
+  const granulation::DropletPhase* droplets() const { return droplets_.get(); }
+  granulation::DropletPhase* droplets() { return droplets_.get(); }
   // The gas phase, or null when the scene has no gas.
   const GasPhase* gas() const { return gas_.get(); }
   GasPhase* gas() { return gas_.get(); }
@@ -76,6 +81,7 @@ class Simulation {
   HardSphereSolver* hard_ = nullptr;
   std::uint64_t hard_collisions_before_ = 0, hard_collisions_last_ = 0;
   std::unique_ptr<GasPhase> gas_;
+  std::unique_ptr<granulation::DropletPhase> droplets_;
   StageTimes stages_;
   std::int64_t step_ = 0, total_steps_ = 0;
 };
