@@ -49,6 +49,13 @@ std::vector<double> GasCoupling::faces(int axis, const std::vector<double>& inte
 
 CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
                                 GasSources& sources) const {
+  CouplingResult r;
+  map(p, gas, sources, r);
+  return r;
+}
+
+void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& sources,
+                      CouplingResult& r) const {
   const std::size_t np = p.size();
   std::vector<Vec3> x(np);
   std::vector<double> d(np);
@@ -56,7 +63,7 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
     x[i] = p.position[i];
     d[i] = 2 * p.radius[i];
   }
-  CouplingResult r;
+  r.total = {};
   // One stencil per particle and lattice, used for every quantity below and in forces().
   mapping_.stencils(x, d, r.stencils);
   const StencilSet& cells = r.stencils[0];
@@ -122,7 +129,6 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
     sources.drag_coefficient[A] = faces(a, beta[A]);
     sources.drag_source[A] = faces(a, beta_v[A]);
   }
-  return r;
 }
 
 GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,

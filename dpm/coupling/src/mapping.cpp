@@ -152,12 +152,13 @@ void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
 
 void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
                        std::array<StencilSet, 4>& out) const {
-  // Each thread fills the stencils of one contiguous block of particles; the blocks are then
-  // joined in order, so the result does not depend on the thread count. A particle's 1-D
-  // weights are computed once per axis for cells and for faces: the face lattice of axis a
-  // uses the face weights along a and the cell weights along the other two.
+  // Each thread fills the stencils of one contiguous block of particles into its own buffers
+  // (kept between calls: no allocation in the steady state), then copies them to their place
+  // in `out`, so the result does not depend on the thread count. A particle's 1-D weights are
+  // computed once per axis for cells and for faces: the face lattice of axis a uses the face
+  // weights along a and the cell weights along the other two.
   const std::size_t np = x.size();
-  std::vector<std::array<StencilSet, 4>> blocks;
+  std::vector<std::array<StencilSet, 4>>& blocks = blocks_;
 #pragma omp parallel if (np >= kParallelParticles)
   {
 #pragma omp single
@@ -165,7 +166,11 @@ void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t begin = np * t / blocks.size(), end = np * (t + 1) / blocks.size();
     std::array<StencilSet, 4>& b = blocks[t];
-    for (StencilSet& set : b) set.start.assign(1, 0);
+    for (StencilSet& set : b) {
+      set.start.assign(1, 0);
+      set.node.clear();
+      set.weight.clear();
+    }
     std::vector<std::pair<int, double>> cell_w[3], face_w[3];
     for (std::size_t p = begin; p < end; ++p) {
       for (int a = 0; a < 3; ++a) {
@@ -187,18 +192,27 @@ void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_
         set.start.push_back(set.node.size());
       }
     }
-  }
-  for (std::size_t l = 0; l < 4; ++l) {
-    StencilSet& o = out[l];
-    o.start.assign(1, 0);
-    o.node.clear();
-    o.weight.clear();
-    for (const auto& block : blocks) {
-      const StencilSet& b = block[l];
-      const std::size_t offset = o.node.size();
-      for (std::size_t k = 1; k < b.start.size(); ++k) o.start.push_back(offset + b.start[k]);
-      o.node.insert(o.node.end(), b.node.begin(), b.node.end());
-      o.weight.insert(o.weight.end(), b.weight.begin(), b.weight.end());
+#pragma omp barrier
+#pragma omp single
+    for (std::size_t l = 0; l < 4; ++l) {
+      std::size_t nodes_total = 0;
+      for (const auto& block : blocks) nodes_total += block[l].node.size();
+      out[l].start.resize(np + 1);
+      out[l].node.resize(nodes_total);
+      out[l].weight.resize(nodes_total);
+    }
+    // Node offset of this block: what the blocks before it hold.
+    for (std::size_t l = 0; l < 4; ++l) {
+      std::size_t offset = 0;
+      for (std::size_t u = 0; u < t; ++u) offset += blocks[u][l].node.size();
+      const StencilSet& src = b[l];
+      StencilSet& dst = out[l];
+      for (std::size_t k = 0; k + 1 < src.start.size(); ++k)
+        dst.start[begin + k] = offset + src.start[k];
+      if (t + 1 == blocks.size()) dst.start[np] = dst.node.size();
+      std::copy(src.node.begin(), src.node.end(), dst.node.begin() + static_cast<long>(offset));
+      std::copy(src.weight.begin(), src.weight.end(),
+                dst.weight.begin() + static_cast<long>(offset));
     }
   }
 }

@@ -106,7 +106,8 @@ GasPhase::GasPhase(const Scene& scene, const ParticleState& particles)
 
 void GasPhase::step(ParticleState& particles, StageTimes& times) {
   auto t0 = Clock::now();
-  const CouplingResult mapped = coupling_.map(particles, gas_.state(), sources_);
+  coupling_.map(particles, gas_.state(), sources_, mapped_);
+  const CouplingResult& mapped = mapped_;
   times.mapping.seconds += seconds_since(t0);
   t0 = Clock::now();
   report_ = gas_.step(sources_);

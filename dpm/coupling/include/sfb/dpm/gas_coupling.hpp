@@ -37,6 +37,9 @@ class GasCoupling {
   // Fills `sources` (porosity; beta and beta v_p on the interior faces) from the particles
   // and the gas state, and returns each particle's drag force.
   CouplingResult map(const ParticleState& p, const GasState& gas, GasSources& sources) const;
+  // The same into `out`, whose buffers are reused (the run loop's form: no allocation per step).
+  void map(const ParticleState& p, const GasState& gas, GasSources& sources,
+           CouplingResult& out) const;
 
   // After the gas step: drag c_i (u_f(x_i) - v_i) with the coefficients c_i of map(), the ones
   // the gas took implicitly, so the gas loses exactly what the particles gain; and the

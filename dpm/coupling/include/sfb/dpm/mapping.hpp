@@ -80,6 +80,7 @@ class Mapping {
   std::array<int, 3> nodes(Lattice l) const;
   void stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const;
   // Every particle's stencil on all four lattices (cells, faces x, y, z; index = Lattice).
+  // Keeps work buffers between calls: not for concurrent use from several threads.
   void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
                 std::array<StencilSet, 4>& out) const;
 
@@ -98,6 +99,7 @@ class Mapping {
                   std::vector<std::pair<int, double>>& out) const;
   KernelSpec kernel_;
   GridGeometry grid_;
+  mutable std::vector<std::array<StencilSet, 4>> blocks_;  // per thread, for stencils()
 };
 
 }  // namespace sfb::dpm

@@ -50,6 +50,7 @@ class GasPhase {
   GasCoupling coupling_;
   PressureProbes probes_;
   GasSources sources_;
+  CouplingResult mapped_;  // kept between steps: its buffers are reused
   StepReport report_;
   Vec3 total_drag_;
   std::vector<double> reynolds_;
