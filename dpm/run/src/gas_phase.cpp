@@ -107,7 +107,6 @@ GasPhase::GasPhase(const Scene& scene, const ParticleState& particles)
 void GasPhase::step(ParticleState& particles, StageTimes& times) {
   auto t0 = Clock::now();
   coupling_.map(particles, gas_.state(), sources_, mapped_);
-  const CouplingResult& mapped = mapped_;
   times.mapping.seconds += seconds_since(t0);
   t0 = Clock::now();
   report_ = gas_.step(sources_);
@@ -115,11 +114,10 @@ void GasPhase::step(ParticleState& particles, StageTimes& times) {
   times.gas.seconds += seconds_since(t0);
   ++times.gas.calls;
   t0 = Clock::now();
-  const GasForces f = coupling_.forces(particles, gas_.state(), mapped);
+  const GasForces f = coupling_.forces(particles, gas_.state(), mapped_);
   for (std::size_t i = 0; i < particles.size(); ++i)
     particles.external_force[i] += f.drag[i] + f.pressure[i];
   total_drag_ = f.total_drag;
-  reynolds_ = mapped.reynolds;
   times.mapping.seconds += seconds_since(t0);
   ++times.mapping.calls;
 }

@@ -60,7 +60,28 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST(Scene, ShippedScenesParse) {
-  for (const char* name : {"demo", "pseudo2d_case_A", "pseudo2d_case_B"}) {
+  for (const char* name : {"demo",
+                           "small_spout",
+                           "verification_umf",
+                           "pseudo2d_case_A",
+                           "pseudo2d_case_B",
+                           "3d_case_A1",
+                           "3d_case_A2",
+                           "3d_case_A3",
+                           "3d_case_A4",
+                           "3d_case_A5",
+                           "3d_case_B1",
+                           "3d_case_B2",
+                           "3d_case_B3",
+                           "3d_case_B4",
+                           "3d_case_B5",
+                           "3d_case_B6",
+                           "3d_case_B7",
+                           "granulator_G1",
+                           "granulator_G2",
+                           "granulator_G3",
+                           "granulator_G4",
+                           "granulator_small"}) {
     const Scene s = load_scene(std::string(SFB_SOURCE_DIR) + "/scenes/" + name + ".toml");
     EXPECT_GT(s.duration, 0) << name;
     EXPECT_FALSE(s.species.empty()) << name;
@@ -96,6 +117,22 @@ TEST(Scene, RefusesWithFileLineAndKey) {
   EXPECT_NE(error_of(replace(kSmall, "[effects]", "[contact]\nsteps_per_contact = 5\n[effects]"))
                 .find("steps_per_contact"),
             std::string::npos);
+}
+
+// The gas keys: a spout too fast for the flow step (Courant > 1 at the inflow), a wall name
+// the gas does not know, a probe outside the domain.
+TEST(Scene, RefusesGasKeysWithTheFix) {
+  const std::string spout = read_file(std::string(SFB_SOURCE_DIR) + "/scenes/small_spout.toml");
+  const std::string fast =
+      error_of(replace(spout, "velocity = \"20 m/s\"", "velocity = \"80 m/s\""));
+  EXPECT_NE(fast.find("Courant number"), std::string::npos) << fast;
+  EXPECT_NE(fast.find("flow_time_step"), std::string::npos) << fast;
+  const std::string wall =
+      error_of(replace(spout, "free_slip = [\"y_min\", \"y_max\"]", "free_slip = [\"front\"]"));
+  EXPECT_NE(wall.find("free_slip"), std::string::npos) << wall;
+  const std::string probe = error_of(replace(spout, "probe = [\"0.01 m\", \"0.01 m\", \"0.005 m\"]",
+                                             "probe = [\"0.01 m\", \"0.01 m\", \"0.5 m\"]"));
+  EXPECT_NE(probe.find("probe"), std::string::npos) << probe;
 }
 
 TEST(Scene, DropletsWithoutGasOrTheirTableAreRefused) {

@@ -40,7 +40,7 @@ class GasPhase {
   // What the particles of the last step received: total drag (= what the gas lost) and the
   // particle Reynolds number of each (3.9), in slot order.
   Vec3 total_drag() const { return total_drag_; }
-  const std::vector<double>& reynolds() const { return reynolds_; }
+  const std::vector<double>& reynolds() const { return mapped_.reynolds; }
   std::string describe() const;
 
  private:
@@ -53,7 +53,6 @@ class GasPhase {
   CouplingResult mapped_;  // kept between steps: its buffers are reused
   StepReport report_;
   Vec3 total_drag_;
-  std::vector<double> reynolds_;
 };
 
 }  // namespace sfb::dpm
