@@ -177,6 +177,29 @@ TEST(SoftSphere, ExcessiveOverlapStopsNamingTheParticles) {
   }
 }
 
+// Particles that grow between flow steps (droplets) eat into the Verlet skin: two spheres at
+// rest 1.2 skins apart, not listed, grown by 0.7 skin each, overlap, and the list must find them.
+TEST(SoftSphere, GrowthBeyondTheSkinRebuildsTheList) {
+  ContactTable table({"glass"}, {0.97, 0.1, 0.33}, 1e4);
+  SoftSphereSettings s;
+  s.gravity = {0, 0, 0};
+  const double skin = s.skin;
+  ParticleState p = pair_state({}, {}, {}, {}, 1.2 * skin);
+  BoxWalls box;
+  for (auto& w : box.walls) w.present = false;
+  box.lower = {-0.05, -0.05, 0};
+  box.upper = {0.05, 0.05, 0.1};
+  SoftSphereSolver solver(p, box, table, {0}, s);
+  solver.advance(1e-4);
+  EXPECT_EQ(solver.contacts(), 0);
+  const std::size_t rebuilds = solver.neighbors().rebuilds();
+  for (std::size_t i = 0; i < 2; ++i) p.radius[i] += 0.7 * skin;  // now 0.2 skin overlap
+  solver.advance(1e-4);
+  EXPECT_GT(solver.neighbors().rebuilds(), rebuilds);
+  for (std::size_t i = 0; i < 2; ++i)  // pushed apart (slots may be re-sorted: go by id)
+    EXPECT_GT(p.id[i] == 0 ? -p.velocity[i].x : p.velocity[i].x, 0.1) << "particle " << p.id[i];
+}
+
 TEST(SoftSphere, AParticleLeavingTheBoxIsAnError) {
   ContactTable table({"glass"}, {0.97, 0.1, 0.33}, 1e4);
   ParticleState p;
