@@ -7,3 +7,7 @@ add_test(NAME run.dpm_run_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dpm_run_cli.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(run.dpm_run_cli PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME run.validate.minimum_fluidization
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/umf_validate.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(run.validate.minimum_fluidization PROPERTIES LABELS validate TIMEOUT 1200)
