@@ -42,15 +42,18 @@ PeakMetrics find_peak(const Spectrum& s, const PeakOptions& options) {
       hi + 1 < s.power.size() ? crossing(s, hi, hi + 1, half) : s.frequency[hi] + s.bin_width / 2;
   m.width = m.upper_half - m.lower_half;
 
-  // Harmonics: the largest local value within ± max(width, 2 bins) of order × f0.
+  // Harmonics: the largest local value within ± max(width, 2 bins) of order × f0, above the
+  // peak's own upper half-height crossing and the previous harmonic (a broad peak of a short
+  // record must not be reported as its own harmonic).
   const double floor = median(s.power);
   const double reach = std::max(m.width, 2 * s.bin_width);
+  double above = m.upper_half;
   for (int order = 2; order <= options.max_harmonic; ++order) {
     const double target = order * m.frequency;
     if (target - reach > s.frequency.back()) break;
     std::size_t best = s.power.size();
     for (std::size_t i = 0; i < s.power.size(); ++i) {
-      if (std::abs(s.frequency[i] - target) <= reach &&
+      if (s.frequency[i] > above && std::abs(s.frequency[i] - target) <= reach &&
           (best == s.power.size() || s.power[i] > s.power[best]))
         best = i;
     }
@@ -58,8 +61,10 @@ PeakMetrics find_peak(const Spectrum& s, const PeakOptions& options) {
     const bool local_max = (best == 0 || s.power[best] >= s.power[best - 1]) &&
                            (best + 1 == s.power.size() || s.power[best] >= s.power[best + 1]);
     if (local_max && s.power[best] >= options.min_relative_power * m.power &&
-        s.power[best] >= options.prominence * floor)
+        s.power[best] >= options.prominence * floor) {
       m.harmonics.push_back({order, s.frequency[best], s.power[best]});
+      above = s.frequency[best];
+    }
   }
   return m;
 }

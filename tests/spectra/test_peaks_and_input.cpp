@@ -61,6 +61,15 @@ TEST(Peaks, HarmonicsAreFound) {
   EXPECT_NEAR(m.harmonics[1].power, 0.5, 0.01);
 }
 
+// A broad peak near the bottom of a short record (the demo's 1.5 s pressure drop): the bins
+// around 2 f0 and 3 f0 are still the peak's own shoulder, not harmonics.
+TEST(Peaks, ABroadPeakIsNotItsOwnHarmonic) {
+  const Spectrum s = gaussian_peak(0.67, 1.4, 2500.0, 0.67, 75);
+  const PeakMetrics m = find_peak(s);
+  EXPECT_NEAR(m.frequency, 0.67, 1e-9);
+  for (const Harmonic& h : m.harmonics) EXPECT_GT(h.frequency, m.upper_half) << h.order;
+}
+
 TEST(SignalInput, ReadsTimeValueCsv) {
   const std::string p = write_text("ok.csv", "# comment\ntime,dp\n0,1\n0.01,2\n0.02,3\n0.03,4\n");
   const Signal s = read_signal(p, {});
