@@ -66,12 +66,13 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   r.total = {};
   // One stencil per particle and lattice, used for every quantity below and in forces().
   mapping_.stencils(x, d, r.stencils);
-  const StencilSet& cells = r.stencils[0];
+  const ParticleStencils& st = r.stencils;
+  constexpr Lattice kCells = Lattice::kCells;
 
   // Porosity (3.48).
   std::vector<double>& eps = sources.porosity;
   eps.assign(grid_.cells(), 0.0);
-  for (std::size_t i = 0; i < np; ++i) cells.distribute(eps, i, M_PI / 6 * d[i] * d[i] * d[i]);
+  for (std::size_t i = 0; i < np; ++i) st.distribute(kCells, eps, i, M_PI / 6 * d[i] * d[i] * d[i]);
   const double v_cell = grid_.cell_volume();
   for (std::size_t c = 0; c < eps.size(); ++c) {
     eps[c] = 1 - eps[c] / v_cell;
@@ -99,12 +100,12 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
     DragInput in;
     in.d_p = d[i];
     in.mu_f = viscosity_;
-    in.eps_p = 1 - cells.interpolate(eps, i);  // (3.49)
-    in.rho_f = cells.interpolate(gas.density, i);
+    in.eps_p = 1 - st.interpolate(kCells, eps, i);  // (3.49)
+    in.rho_f = st.interpolate(kCells, gas.density, i);
     Vec3 uf;
     for (int a = 0; a < 3; ++a) {
       const auto A = static_cast<std::size_t>(a);
-      uf[a] = u[A].empty() ? p.velocity[i][a] : r.stencils[A + 1].interpolate(u[A], i);
+      uf[a] = u[A].empty() ? p.velocity[i][a] : st.interpolate(faces_of(a), u[A], i);
     }
     const Vec3 slip = uf - p.velocity[i];
     in.slip = norm(slip);
@@ -119,8 +120,8 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
     for (int a = 0; a < 3; ++a) {
       const auto A = static_cast<std::size_t>(a);
       if (u[A].empty()) continue;  // no interior faces: one cell deep
-      r.stencils[A + 1].distribute(beta[A], i, c / v_cell);
-      r.stencils[A + 1].distribute(beta_v[A], i, c * p.velocity[i][a] / v_cell);
+      st.distribute(faces_of(a), beta[A], i, c / v_cell);
+      st.distribute(faces_of(a), beta_v[A], i, c * p.velocity[i][a] / v_cell);
     }
   }
   // Back onto the gas's face arrays (boundary faces: no drag, their velocity is prescribed).
@@ -134,7 +135,7 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
 GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
                               const CouplingResult& mapped) const {
   const std::size_t np = p.size();
-  if (mapped.coefficient.size() != np || mapped.stencils[0].size() != np)
+  if (mapped.coefficient.size() != np || mapped.stencils.size() != np)
     throw RuntimeError("GasCoupling::forces: the mapping of another particle set");
   // The pressure gradient on the interior faces: (p_hi - p_lo) / h between the two cells.
   std::array<std::vector<double>, 3> u, grad;
@@ -168,8 +169,8 @@ GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
         uf[a] = p.velocity[i][a];
         continue;
       }
-      uf[a] = mapped.stencils[A + 1].interpolate(u[A], i);
-      gp[a] = mapped.stencils[A + 1].interpolate(grad[A], i);
+      uf[a] = mapped.stencils.interpolate(faces_of(a), u[A], i);
+      gp[a] = mapped.stencils.interpolate(faces_of(a), grad[A], i);
     }
     f.drag[i] = mapped.coefficient[i] * (uf - p.velocity[i]);
     f.pressure[i] = -volume * gp;

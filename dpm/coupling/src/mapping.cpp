@@ -151,69 +151,48 @@ void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
 }
 
 void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
-                       std::array<StencilSet, 4>& out) const {
-  // Each thread fills the stencils of one contiguous block of particles into its own buffers
+                       ParticleStencils& out) const {
+  // Each thread fills the weights of one contiguous block of particles into its own buffers
   // (kept between calls: no allocation in the steady state), then copies them to their place
-  // in `out`, so the result does not depend on the thread count. A particle's 1-D weights are
-  // computed once per axis for cells and for faces: the face lattice of axis a uses the face
-  // weights along a and the cell weights along the other two.
+  // in `out`, so the result does not depend on the thread count.
   const std::size_t np = x.size();
-  std::vector<std::array<StencilSet, 4>>& blocks = blocks_;
+  std::vector<ParticleStencils>& blocks = blocks_;
+  for (int l = 0; l < 4; ++l)
+    out.dims_[static_cast<std::size_t>(l)] = nodes(static_cast<Lattice>(l));
 #pragma omp parallel if (np >= kParallelParticles)
   {
 #pragma omp single
     blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t begin = np * t / blocks.size(), end = np * (t + 1) / blocks.size();
-    std::array<StencilSet, 4>& b = blocks[t];
-    for (StencilSet& set : b) {
-      set.start.assign(1, 0);
-      set.node.clear();
-      set.weight.clear();
-    }
-    std::vector<std::pair<int, double>> cell_w[3], face_w[3];
-    for (std::size_t p = begin; p < end; ++p) {
-      for (int a = 0; a < 3; ++a) {
-        weights_1d(a, x[p][a], d_p[p], false, cell_w[a]);
-        weights_1d(a, x[p][a], d_p[p], true, face_w[a]);
-      }
-      for (int l = 0; l < 4; ++l) {
-        const std::array<int, 3> n = nodes(static_cast<Lattice>(l));
-        const auto& wx = l == 1 ? face_w[0] : cell_w[0];
-        const auto& wy = l == 2 ? face_w[1] : cell_w[1];
-        const auto& wz = l == 3 ? face_w[2] : cell_w[2];
-        StencilSet& set = b[static_cast<std::size_t>(l)];
-        for (const auto& [k, w_z] : wz)
-          for (const auto& [j, w_y] : wy)
-            for (const auto& [i, w_x] : wx) {
-              set.node.push_back((k * n[1] + j) * n[0] + i);
-              set.weight.push_back(w_x * w_y * w_z);
-            }
-        set.start.push_back(set.node.size());
-      }
-    }
+    ParticleStencils& b = blocks[t];
+    b.start_.assign(1, 0);
+    b.index_.clear();
+    b.weight_.clear();
+    std::vector<std::pair<int, double>> w;
+    for (std::size_t p = begin; p < end; ++p)
+      for (int a = 0; a < 3; ++a)
+        for (const bool faces : {false, true}) {
+          weights_1d(a, x[p][a], d_p[p], faces, w);
+          for (const auto& [i, wi] : w) b.index_.push_back(i), b.weight_.push_back(wi);
+          b.start_.push_back(b.index_.size());
+        }
 #pragma omp barrier
 #pragma omp single
-    for (std::size_t l = 0; l < 4; ++l) {
-      std::size_t nodes_total = 0;
-      for (const auto& block : blocks) nodes_total += block[l].node.size();
-      out[l].start.resize(np + 1);
-      out[l].node.resize(nodes_total);
-      out[l].weight.resize(nodes_total);
+    {
+      std::size_t total = 0;
+      for (const ParticleStencils& block : blocks) total += block.index_.size();
+      out.start_.resize(6 * np + 1);
+      out.index_.resize(total);
+      out.weight_.resize(total);
+      out.start_[6 * np] = total;
     }
-    // Node offset of this block: what the blocks before it hold.
-    for (std::size_t l = 0; l < 4; ++l) {
-      std::size_t offset = 0;
-      for (std::size_t u = 0; u < t; ++u) offset += blocks[u][l].node.size();
-      const StencilSet& src = b[l];
-      StencilSet& dst = out[l];
-      for (std::size_t k = 0; k + 1 < src.start.size(); ++k)
-        dst.start[begin + k] = offset + src.start[k];
-      if (t + 1 == blocks.size()) dst.start[np] = dst.node.size();
-      std::copy(src.node.begin(), src.node.end(), dst.node.begin() + static_cast<long>(offset));
-      std::copy(src.weight.begin(), src.weight.end(),
-                dst.weight.begin() + static_cast<long>(offset));
-    }
+    std::size_t offset = 0;  // entries of the blocks before this one
+    for (std::size_t u = 0; u < t; ++u) offset += blocks[u].index_.size();
+    for (std::size_t k = 0; k + 1 < b.start_.size(); ++k)
+      out.start_[6 * begin + k] = offset + b.start_[k];
+    std::copy(b.index_.begin(), b.index_.end(), out.index_.begin() + static_cast<long>(offset));
+    std::copy(b.weight_.begin(), b.weight_.end(), out.weight_.begin() + static_cast<long>(offset));
   }
 }
 

@@ -21,7 +21,7 @@ struct CouplingResult {
   std::vector<double> coefficient;  // kg s-1, V beta / eps_p of each particle
   std::vector<double> reynolds;     // Re_p of each particle (3.9)
   // The particles' stencils on the cells and the three face lattices, for forces().
-  std::array<StencilSet, 4> stencils;
+  ParticleStencils stencils;
 };
 
 // The gas forces on each particle over a flow step (3.13): drag and -V grad p.

@@ -51,24 +51,48 @@ struct Stencil {
 // barriers cost more than they save.
 inline constexpr std::size_t kParallelParticles = 4096;
 
-// The stencils of many particles on one lattice, one after the other: particle p's nodes and
-// weights are node[start[p] .. start[p+1]) and weight[...]. Computed once per flow step and
-// used for every quantity mapped with it.
-struct StencilSet {
-  std::vector<std::size_t> start;
-  std::vector<int> node;
-  std::vector<double> weight;
-  std::size_t size() const { return start.empty() ? 0 : start.size() - 1; }
-  double interpolate(const std::vector<double>& field, std::size_t p) const {
+// The stencils of many particles on all four lattices, kept as each particle's 1-D kernel
+// weights per axis for cells and for faces: the stencil on a lattice is their tensor product
+// (faces along the lattice's own axis, cells along the others), formed when used — the same
+// products in the same order as Mapping::stencil, at a fraction of the memory traffic.
+// Computed once per flow step and used for every quantity mapped with it.
+class ParticleStencils {
+ public:
+  std::size_t size() const { return start_.empty() ? 0 : (start_.size() - 1) / 6; }
+  // sum_j w_j field_j over particle p's stencil on lattice l (3.49).
+  double interpolate(Lattice l, const std::vector<double>& field, std::size_t p) const {
     double v = 0;
-    for (std::size_t q = start[p]; q < start[p + 1]; ++q)
-      v += weight[q] * field[static_cast<std::size_t>(node[q])];
+    for_each(l, p, [&](std::size_t node, double w) { v += w * field[node]; });
     return v;
   }
-  void distribute(std::vector<double>& field, std::size_t p, double value) const {
-    for (std::size_t q = start[p]; q < start[p + 1]; ++q)
-      field[static_cast<std::size_t>(node[q])] += weight[q] * value;
+  // field_j += w_j value (3.5).
+  void distribute(Lattice l, std::vector<double>& field, std::size_t p, double value) const {
+    for_each(l, p, [&](std::size_t node, double w) { field[node] += w * value; });
   }
+
+ private:
+  friend class Mapping;
+  template <class F>
+  void for_each(Lattice l, std::size_t p, F f) const {
+    const int li = static_cast<int>(l);
+    std::size_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t r = 6 * p + 2 * static_cast<std::size_t>(a) + (li - 1 == a ? 1 : 0);
+      lo[a] = start_[r], hi[a] = start_[r + 1];
+    }
+    const std::array<int, 3>& n = dims_[static_cast<std::size_t>(li)];
+    for (std::size_t z = lo[2]; z < hi[2]; ++z)
+      for (std::size_t y = lo[1]; y < hi[1]; ++y)
+        for (std::size_t x = lo[0]; x < hi[0]; ++x)
+          f(static_cast<std::size_t>((index_[z] * n[1] + index_[y]) * n[0] + index_[x]),
+            weight_[x] * weight_[y] * weight_[z]);
+  }
+  std::array<std::array<int, 3>, 4> dims_{};  // node counts of each lattice
+  // Particle p's weights along axis a for cells (k = 0) or faces (k = 1) are entries
+  // start_[6p + 2a + k] .. start_[6p + 2a + k + 1] of index_ and weight_.
+  std::vector<std::size_t> start_;
+  std::vector<int> index_;
+  std::vector<double> weight_;
 };
 
 class Mapping {
@@ -79,10 +103,10 @@ class Mapping {
   // Node count of a lattice and the linear index of node (i, j, k) in it.
   std::array<int, 3> nodes(Lattice l) const;
   void stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const;
-  // Every particle's stencil on all four lattices (cells, faces x, y, z; index = Lattice).
+  // Every particle's stencils on all four lattices (cells, faces x, y, z).
   // Keeps work buffers between calls: not for concurrent use from several threads.
   void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
-                std::array<StencilSet, 4>& out) const;
+                ParticleStencils& out) const;
 
   // eps_f per cell: 1 - sum_i w_ij V_i / V_cell (3.45, 3.48).
   std::vector<double> porosity(const std::vector<Vec3>& x, const std::vector<double>& d) const;
@@ -99,7 +123,7 @@ class Mapping {
                   std::vector<std::pair<int, double>>& out) const;
   KernelSpec kernel_;
   GridGeometry grid_;
-  mutable std::vector<std::array<StencilSet, 4>> blocks_;  // per thread, for stencils()
+  mutable std::vector<ParticleStencils> blocks_;  // per thread, for stencils()
 };
 
 }  // namespace sfb::dpm
