@@ -49,54 +49,52 @@ void arrays(Io&& io, ParticleState& p, SoftSphereSolver::Snapshot& s) {
   io("nl_sqrt_m_ab", n.sqrt_m_ab), io("nl_history", n.history), io("nl_built_at", n.built_at);
 }
 
-// The gas fields, its clock and step count: with them the next gas step is the one an
-// uninterrupted run takes.
-void write_gas(const Group& g, const GasSolver& gas) {
-  const GasState& s = gas.state();
-  schema::write_vector(g, "pressure", s.pressure, "Pa");
-  schema::write_vector(g, "density", s.density, "kg m-3");
-  schema::write_vector(g, "porosity", s.porosity, "1");
-  for (int a = 0; a < 3; ++a) {
-    schema::write_vector(g, "velocity_" + std::to_string(a), s.velocity[a], "m s-1");
-    schema::write_vector(g, "mass_flux_" + std::to_string(a), s.mass_flux[a], "kg s-1");
+// The gas fields (with its time and step count the next gas step is the one an uninterrupted
+// run takes), listed once like the particle arrays.
+template <class Io>
+void gas_arrays(Io&& io, GasState& s) {
+  io("pressure", s.pressure), io("density", s.density), io("porosity", s.porosity);
+  for (std::size_t a = 0; a < 3; ++a) {
+    io("velocity_" + std::to_string(a), s.velocity[a]);
+    io("mass_flux_" + std::to_string(a), s.mass_flux[a]);
   }
+}
+
+// The droplets in flight, postponed growth, the deposition map and the crossings (injection
+// positions come from a counter-based generator: nothing else is needed to continue bit for
+// bit); the counters, momentum and start time are scalars beside them.
+template <class Io>
+void droplet_arrays(Io&& io, granulation::DropletSnapshot& d) {
+  io("x", d.x), io("y", d.y), io("z", d.z), io("lag", d.lag);
+  io("pending_id", d.pending_id), io("pending_count", d.pending_count);
+  io("deposited", d.deposited), io("crossings", d.crossings);
+}
+
+void write_gas(const Group& g, const GasSolver& gas) {
+  GasState s = gas.state();
+  gas_arrays([&](const std::string& name, auto& v) { put(g, name, v); }, s);
   schema::write_scalar(g, "time", gas.time(), "s");
   schema::write_scalar<std::int64_t>(g, "steps", gas.steps(), "1");
 }
 
 void read_gas(const Group& g, GasSolver& gas) {
   GasState s;
-  s.pressure = g.dataset("pressure").read<double>();
-  s.density = g.dataset("density").read<double>();
-  s.porosity = g.dataset("porosity").read<double>();
-  for (int a = 0; a < 3; ++a) {
-    s.velocity[a] = g.dataset("velocity_" + std::to_string(a)).read<double>();
-    s.mass_flux[a] = g.dataset("mass_flux_" + std::to_string(a)).read<double>();
-  }
+  gas_arrays([&](const std::string& name, auto& v) { get(g, name, v); }, s);
   gas.restore(s, g.dataset("time").read<double>().at(0),
               g.dataset("steps").read<std::int64_t>().at(0));
 }
 
-// The droplets in flight, postponed growth and the counters (the injection positions come
-// from a counter-based generator, so nothing else is needed to continue bit for bit).
-void write_droplets(const Group& g, const granulation::DropletSnapshot& d) {
+void write_droplets(const Group& g, granulation::DropletSnapshot d) {
   const granulation::DropletCounters& c = d.counters;
   schema::write_vector<std::int64_t>(g, "counters",
                                      {c.injected, c.absorbed, c.pending, c.removed, c.postponed,
                                       c.pending_applied, c.clamped, c.substeps, c.flow_steps},
                                      "1");
-  schema::write_vector(g, "x", d.x, "m");
-  schema::write_vector(g, "y", d.y, "m");
-  schema::write_vector(g, "z", d.z, "m");
-  schema::write_vector(g, "lag", d.lag, "1");
-  schema::write_scalar(g, "start_time", d.start_time, "s");
-  schema::write_vector(g, "pending_id", d.pending_id, "1");
-  schema::write_vector(g, "pending_count", d.pending_count, "1");
-  schema::write_vector(g, "deposited", d.deposited, "1");
-  schema::write_vector(g, "crossings", d.crossings, "1");
   schema::write_vector<double>(
       g, "absorbed_momentum",
       {d.absorbed_momentum[0], d.absorbed_momentum[1], d.absorbed_momentum[2]}, "kg m s-1");
+  schema::write_scalar(g, "start_time", d.start_time, "s");
+  droplet_arrays([&](const std::string& name, auto& v) { put(g, name, v); }, d);
 }
 
 granulation::DropletSnapshot read_droplets(const std::string& path, const Group& g) {
@@ -106,16 +104,9 @@ granulation::DropletSnapshot read_droplets(const std::string& path, const Group&
   if (c.size() != 9 || m.size() != 3)
     throw InputError(path, "/checkpoint/droplets", "counters[9] and absorbed_momentum[3]");
   d.counters = {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]};
-  d.x = g.dataset("x").read<double>();
-  d.y = g.dataset("y").read<double>();
-  d.z = g.dataset("z").read<double>();
-  d.lag = g.dataset("lag").read<std::uint8_t>();
-  d.start_time = g.dataset("start_time").read<double>().at(0);
-  d.pending_id = g.dataset("pending_id").read<std::int64_t>();
-  d.pending_count = g.dataset("pending_count").read<std::int64_t>();
-  d.deposited = g.dataset("deposited").read<std::int64_t>();
-  d.crossings = g.dataset("crossings").read<std::int64_t>();
   d.absorbed_momentum = {m[0], m[1], m[2]};
+  d.start_time = g.dataset("start_time").read<double>().at(0);
+  droplet_arrays([&](const std::string& name, auto& v) { get(g, name, v); }, d);
   return d;
 }
 
@@ -146,7 +137,7 @@ void write_checkpoint(const Simulation& sim, const std::string& path) {
     const SoftSphereCounters& c = s.counters;
     schema::write_vector<std::uint64_t>(
         g, "counters", {c.steps, c.rebuilds, c.pair_evaluations, s.forces_valid ? 1u : 0u}, "1");
-    arrays([&](const char* name, auto& v) { put(g, name, v); }, p, s);
+    arrays([&](const std::string& name, auto& v) { put(g, name, v); }, p, s);
     f.flush();
   }
   std::error_code ec;
@@ -162,7 +153,7 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
                      "the checkpoint was written for another scene text than " + sim.scene().file);
   ParticleState& p = sim.particles();
   SoftSphereSolver::Snapshot s;
-  arrays([&](const char* name, auto& v) { get(g, name, v); }, p, s);
+  arrays([&](const std::string& name, auto& v) { get(g, name, v); }, p, s);
   if (p.position.size() != p.id.size())
     throw InputError(path, "/checkpoint", "inconsistent arrays");
   const std::vector<std::int64_t> meta = g.dataset("nl_meta").read<std::int64_t>();
