@@ -2,7 +2,7 @@
 // 24,500 glass spheres (d = 2.49 mm, 2526 kg m-3) in a 0.15 x 0.015 x 0.5 m box, k_n = 1e4 N/m,
 // k_t = 2/7 k_n, eta_t = 0.5 eta_n, mu = 0.1. Settles with e = 0.5, dt = 1e-5 s (cached in
 // settled.bin), then times NSTEPS steps with e = 0.97, dt = 5e-6 s on 1 and 2 threads.
-//   build/bench/bench_dem [settle_steps=40000] [steps=20000] [threads: both 1 and 2]
+//   build/bench/bench_dem [settle_steps=40000] [steps=20000] [threads: both 1 and 2] [skin=5e-4 m]
 #include <omp.h>
 
 #include <chrono>
@@ -99,13 +99,15 @@ int main(int argc, char** argv) {
     save(cache, settled);
   }
   std::vector<int> thread_counts = {1, 2};
-  if (argc > 3) thread_counts = {std::atoi(argv[3])};
+  if (argc > 3 && std::atoi(argv[3]) > 0) thread_counts = {std::atoi(argv[3])};
+  const double skin = argc > 4 ? std::atof(argv[4]) : 5e-4;
   for (int threads : thread_counts) {
     omp_set_num_threads(threads);
     ParticleState p = settled;
     const ContactTable t = table(0.97);
     SoftSphereSettings s;
     s.time_step = 5e-6;
+    s.skin = skin;
     SoftSphereSolver solver(p, box(), t, {0}, s);
     solver.step();  // first list build outside the timing, as LAMMPS's setup
     const auto t0 = std::chrono::steady_clock::now();
@@ -114,9 +116,11 @@ int main(int argc, char** argv) {
     const double wall = seconds_since(t0);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     std::printf(
-        "threads %d: %ld steps in %.2f s (cpu %.2f s), %.3g particle-steps/s, "
-        "zmax %.4f m, %d contacts, %llu list rebuilds, %zu bytes/particle\n",
-        threads, steps, wall, cpu, p.size() * steps / wall, zmax(p), solver.contacts(),
+        "threads %d, skin %.2g m: %ld steps in %.2f s (cpu %.2f s), %.3g particle-steps/s, "
+        "zmax %.4f m, %d contacts, %.1f listed pairs per particle, %llu list rebuilds, "
+        "%zu bytes/particle\n",
+        threads, skin, steps, wall, cpu, p.size() * steps / wall, zmax(p), solver.contacts(),
+        static_cast<double>(solver.neighbors().pairs()) / static_cast<double>(p.size()),
         static_cast<unsigned long long>(solver.counters().rebuilds), solver.bytes_per_particle());
   }
 }

@@ -5,6 +5,7 @@ add_library(sfb_dpm_particles
   src/particle_state.cpp
   src/neighbor_list.cpp
   src/soft_sphere.cpp
+  src/contact_batch.cpp
 )
 add_library(sfb::dpm_particles ALIAS sfb_dpm_particles)
 target_include_directories(sfb_dpm_particles PUBLIC include)
@@ -13,3 +14,7 @@ if(SFB_OPENMP)
   target_link_libraries(sfb_dpm_particles PUBLIC OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(sfb_dpm_particles PRIVATE -fno-math-errno)  # sqrt without the errno branch
+# The batched contact kernel is built for several instruction sets (contact_batch.hpp); without
+# contraction into fused multiply-adds each gives the same bits; without trapping math the
+# selects of soft_contact.hpp may compute both sides.
+set_source_files_properties(src/contact_batch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")

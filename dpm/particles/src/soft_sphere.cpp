@@ -1,9 +1,12 @@
 #include "sfb/dpm/soft_sphere.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
+#include "contact_batch.hpp"
 #include "sfb/core/error.hpp"
 
 namespace sfb::dpm {
@@ -83,6 +86,16 @@ SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box
     dt_ = t_contact_ / settings_.steps_per_contact;
   }
   wall_history_.assign(6 * p_.size(), {});
+  wall_touching_.assign(p_.size(), 0);
+  // The contact class of each species against each wall; -1 for an absent wall.
+  species_wall_class_.assign(static_cast<std::size_t>(6 * ns), -1);
+  for (int a = 0; a < ns; ++a)
+    for (int wi = 0; wi < 6; ++wi) {
+      const Wall& w = box_.walls[static_cast<std::size_t>(wi)];
+      if (w.present)
+        species_wall_class_[static_cast<std::size_t>(6 * a + wi)] =
+            table_.index(species_material_[static_cast<std::size_t>(a)], w.material);
+    }
   set_gravity_forces();
 }
 
@@ -142,16 +155,24 @@ void SoftSphereSolver::rebuild_neighbors() {
                      static_cast<int>(species_material_.size()));
   radius_at_build_ = p_.radius;
   growth_ = 0;
-  slab_worst_.assign(neighbors_.slabs(), {});
-  slab_contacts_.assign(neighbors_.slabs(), 0);
+  flag_wall_contacts();
 }
 
-// Contact forces over a sub-step of dt — walls first, then the pairs slab by slab — and the
-// closing half kick of `half_kick` seconds, in one parallel region.
+// Contact forces over a sub-step of dt and the closing half kick of `half_kick` seconds, in one
+// parallel region. Slab by slab (even slabs, then odd: neighbor_list.hpp), each particle's wall
+// contacts and then its listed pairs that touch are gathered into a batch whose forces are
+// computed several at a time (contact_batch.hpp) and then added in list order: race-free, and
+// the same sums in the same order whatever the thread count.
 void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   const std::size_t n = p_.size();
   NeighborList& nl = neighbors_;
-  const std::size_t slabs = nl.slabs();
+  const bool pairs = nl.built_for(n);
+  // Without pair contacts (collisions = "none") the particles go in blocks of kWallBlock.
+  constexpr std::size_t kWallBlock = 1024;
+  const std::size_t ranges = pairs ? nl.slabs() : (n + kWallBlock - 1) / kWallBlock;
+  auto range_start = [&](std::size_t s) {
+    return pairs ? nl.slab_start(s) : static_cast<std::int32_t>(std::min(n, s * kWallBlock));
+  };
   Vec3* force = p_.force.data();
   Vec3* torque = p_.torque.data();
   const Vec3* x = p_.position.data();
@@ -160,92 +181,113 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   const double* r = p_.radius.data();
   r_omega_.resize(n);
   Vec3* rw = r_omega_.data();
-  const double max_frac = settings_.max_overlap_fraction;
   const SpringDashpot* springs = &table_.spring(0);
-  std::int64_t wall_overlaps = 0;
+  const std::int32_t* neighbor = nl.neighbors();
+  std::uint8_t* touching = nl.touching();
+  ContactHistory* wall_history = wall_history_.data();
+  const double max_frac = settings_.max_overlap_fraction;
+  const Vec3 lower = box_.lower, upper = box_.upper;
+  slab_worst_.assign(ranges, {});
+  slab_contacts_.assign(ranges, 0);
 
 #pragma omp parallel if (n >= kParallelThreshold)
   {
-    // Walls: each particle with its own walls, independent of every other particle. Only the
-    // nearer wall of each axis can touch a particle narrower than the box.
-#pragma omp for schedule(static) reduction(+ : wall_overlaps)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       rw[i] = r[i] * w[i];  // r omega, used by every contact of i (3.30)
-      Vec3 f = p_.external_force[i], t{};
-      const int mat = species_material_[static_cast<std::size_t>(p_.species[i])];
-      ContactHistory* hist = &wall_history_[6 * i];
-      for (int axis = 0; axis < 3; ++axis) {
-        const double lo = x[i][axis] - box_.lower[axis], hi = box_.upper[axis] - x[i][axis];
-        const int near = lo <= hi ? 0 : 1;
-        const double gap = near ? hi : lo;
-        const int wi = 2 * axis + near;
-        ContactHistory& h = hist[wi];
-        ContactHistory& far = hist[2 * axis + 1 - near];
-        if (norm2(far.normal) > 0) far = {};
-        const Wall& wall = box_.walls[static_cast<std::size_t>(wi)];
-        const double delta = r[i] - gap;
-        if (delta <= 0 || !wall.present) {
-          if (norm2(h.normal) > 0) h = {};
-          continue;
-        }
-        if (delta > max_frac * r[i]) ++wall_overlaps;
-        Vec3 nrm{};
-        nrm[axis] = near ? 1.0 : -1.0;               // from the particle towards the wall
-        const Vec3 v_ab = v[i] + cross(rw[i], nrm);  // (3.30)
-        const ContactForce c = contact_force(springs[table_.index(mat, wall.material)],
-                                             std::sqrt(p_.mass[i]), dt, delta, nrm, v_ab, h);
-        f += c.normal + c.tangential;
-        t += r[i] * cross(nrm, c.tangential);  // (3.35)
-      }
-      force[i] = f;
-      torque[i] = t;
+      force[i] = p_.external_force[i];
+      torque[i] = {};
     }
 
-    // Pairs: even slabs, then odd slabs (neighbor_list.hpp: race-free, and every particle's
-    // sum runs in the same order whatever the thread count).
+    auto batch = std::make_unique<ContactBatch>();
+    ContactBatch& b = *batch;
+    WorstOverlap worst;
+    auto flush = [&] {
+      evaluate_contacts(b, springs, dt);
+      for (int c = 0; c < b.size; ++c) {
+        const std::int32_t i = b.a[c], j = b.b[c];
+        const Vec3 f = b.force.get(c), t = b.n_cross_ft.get(c);
+        force[i] += f;
+        torque[i] += r[i] * t;  // (3.35)
+        double smaller = r[i];
+        if (j >= 0) {  // a particle; a wall is -1 - its index
+          force[j] -= f;
+          torque[j] += r[j] * t;
+          smaller = std::min(smaller, r[j]);
+        }
+        *b.history[c] = {b.shear.get(c), b.normal.get(c)};
+        if (b.overlap[c] > max_frac * smaller && b.overlap[c] / smaller > worst.fraction)
+          worst = {b.overlap[c] / smaller, i, j};
+      }
+      b.size = 0;
+    };
+    auto add = [&](std::int32_t i, std::int32_t j, Vec3 d, double reach, Vec3 v_ab, Vec3 r_omega,
+                   ContactHistory* h, double sqrt_m_ab, std::int32_t pair_class) {
+      if (b.size == ContactBatch::kCapacity) flush();
+      const int c = b.size++;
+      b.a[c] = i, b.b[c] = j, b.history[c] = h;
+      b.d.set(c, d);
+      b.v_ab.set(c, v_ab);
+      b.r_omega.set(c, r_omega);
+      b.shear.set(c, h->shear);
+      b.normal.set(c, h->normal);
+      b.reach[c] = reach;
+      b.sqrt_m_ab[c] = sqrt_m_ab;
+      b.pair_class[c] = pair_class;
+    };
+    std::vector<std::int32_t> hits(nl.longest_row());
+
     for (std::size_t parity = 0; parity < 2; ++parity) {
 #pragma omp for schedule(dynamic, 1)
-      for (std::size_t s = parity; s < slabs; s += 2) {
-        WorstOverlap worst;
+      for (std::size_t s = parity; s < ranges; s += 2) {
+        worst = {};
         int contacts = 0;
-        for (auto i = nl.slab_start(s); i < nl.slab_start(s + 1); ++i) {
+        for (auto i = range_start(s); i < range_start(s + 1); ++i) {
           const auto ui = static_cast<std::size_t>(i);
-          // i's state in registers; its sums are written once, after its row.
-          const Vec3 xi = x[i], vi = v[i], rwi = rw[i];
+          const Vec3 xi = x[i];
           const double ri = r[i];
-          Vec3 fi{}, ti{};
-          for (auto k = nl.row_start(ui); k < nl.row_start(ui + 1); ++k) {
-            const auto uk = static_cast<std::size_t>(k);
-            const std::int32_t j = nl.neighbor(uk);
-            const Vec3 d = x[j] - xi;
-            const double reach = ri + r[j];
-            const double d2 = norm2(d);
-            ContactHistory& h = nl.history(uk);
-            if (d2 >= reach * reach) {
-              if (norm2(h.normal) > 0) h = {};
-              continue;
-            }
-            ++contacts;
-            const double dist = std::sqrt(d2);
-            const Vec3 nrm = (1.0 / dist) * d;  // (3.29)
-            const double delta = reach - dist;  // (3.37)
-            if (delta > max_frac * std::min(ri, r[j])) {
-              const double frac = delta / std::min(ri, r[j]);
-              if (frac > worst.fraction) worst = {frac, i, j};
-            }
-            const Vec3 v_ab = (vi - v[j]) + cross(rwi + rw[j], nrm);  // (3.30)
-            const ContactForce c = contact_force(springs[nl.pair_class(uk)], nl.sqrt_m_ab(uk), dt,
-                                                 delta, nrm, v_ab, h);
-            const Vec3 total = c.normal + c.tangential;  // (3.34)
-            const Vec3 nxt = cross(nrm, c.tangential);   // (3.35)
-            fi += total;
-            ti += ri * nxt;
-            force[j] -= total;
-            torque[j] += r[j] * nxt;
+          // Walls: only the nearer wall of each axis can touch a particle narrower than the box.
+          const std::int32_t* wall_class = &species_wall_class_[6 * p_.species[i]];
+          const double lo[3] = {xi.x - lower.x, xi.y - lower.y, xi.z - lower.z};
+          const double hi[3] = {upper.x - xi.x, upper.y - xi.y, upper.z - xi.z};
+          unsigned now = 0;
+          for (int axis = 0; axis < 3; ++axis) {
+            const int up = lo[axis] > hi[axis];
+            const int wi = 2 * axis + up;
+            now |= static_cast<unsigned>(ri > (up ? hi[axis] : lo[axis]) && wall_class[wi] >= 0)
+                   << wi;
           }
-          force[i] += fi;
-          torque[i] += ti;
+          ContactHistory* hist = wall_history + 6 * ui;
+          for (unsigned ended = wall_touching_[ui] & ~now; ended; ended &= ended - 1)
+            hist[std::countr_zero(ended)] = {};  // a contact that has ended forgets its history
+          wall_touching_[ui] = static_cast<std::uint8_t>(now);
+          for (unsigned t = now; t; t &= t - 1) {
+            const int wi = std::countr_zero(t), axis = wi / 2;
+            Vec3 d{};  // from the centre to the wall (3.29)
+            d[axis] = wi % 2 ? hi[axis] : -lo[axis];
+            add(i, -1 - wi, d, ri, v[i], rw[i], hist + wi, std::sqrt(p_.mass[ui]), wall_class[wi]);
+          }
+          if (!pairs) continue;
+          // Which listed partners touch, without branches to mispredict.
+          int m = 0;
+          for (auto k = nl.row_start(ui); k < nl.row_start(ui + 1); ++k) {
+            const std::int32_t j = neighbor[k];
+            const double reach = ri + r[j];
+            const bool touches = norm2(x[j] - xi) < reach * reach;
+            if (touching[k] && !touches) nl.history(static_cast<std::size_t>(k)) = {};
+            touching[k] = touches;
+            hits[static_cast<std::size_t>(m)] = k;
+            m += touches;
+          }
+          contacts += m;
+          for (int h = 0; h < m; ++h) {
+            const auto k = static_cast<std::size_t>(hits[static_cast<std::size_t>(h)]);
+            const std::int32_t j = neighbor[k];
+            add(i, j, x[j] - xi, ri + r[j], v[i] - v[j], rw[i] + rw[j], &nl.history(k),
+                nl.sqrt_m_ab(k), nl.pair_class(k));
+          }
         }
+        flush();
         slab_worst_[s] = worst;
         slab_contacts_[s] = contacts;
       }
@@ -260,40 +302,39 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
 
   last_contacts_ = 0;
   WorstOverlap worst;
-  for (std::size_t s = 0; s < slabs; ++s) {
+  for (std::size_t s = 0; s < ranges; ++s) {
     last_contacts_ += slab_contacts_[s];
     if (slab_worst_[s].fraction > worst.fraction) worst = slab_worst_[s];
   }
-  counters_.pair_evaluations += nl.pairs();
-  if (worst.fraction > max_frac) {
-    const auto a = static_cast<std::size_t>(worst.a), b = static_cast<std::size_t>(worst.b);
-    throw RuntimeError("soft spheres, step " + std::to_string(counters_.steps) + ": particles " +
-                       std::to_string(p_.id[a]) + " and " + std::to_string(p_.id[b]) +
-                       " overlap by " + fmt("%.3g", 100 * worst.fraction) +
-                       " % of the smaller radius (limit " + fmt("%.3g", 100 * max_frac) +
-                       " %) at (" + fmt("%.5g", x[a].x) + ", " + fmt("%.5g", x[a].y) + ", " +
-                       fmt("%.5g", x[a].z) +
-                       ") m: the spring is too soft for the impact velocities (raise k_n) or "
-                       "the time step too large");
-  }
-  if (wall_overlaps > 0) {
-    std::size_t a = n;
-    int wall = -1;
-    for (std::size_t i = 0; i < n && a == n; ++i)
-      for (int wi = 0; wi < 6; ++wi) {
-        const int axis = wi / 2;
-        const double gap = wi % 2 ? box_.upper[axis] - x[i][axis] : x[i][axis] - box_.lower[axis];
-        if (box_.walls[static_cast<std::size_t>(wi)].present && r[i] - gap > max_frac * r[i]) {
-          a = i;
-          wall = wi;
-          break;
-        }
-      }
-    throw RuntimeError("soft spheres, step " + std::to_string(counters_.steps) + ": particle " +
-                       std::to_string(p_.id[a]) + " overlaps wall " + std::to_string(wall) +
-                       " (x-, x+, y-, y+, z-, z+ = 0..5) by more than " +
-                       fmt("%.3g", 100 * max_frac) + " % of its radius");
-  }
+  if (pairs) counters_.pair_evaluations += nl.pairs();
+  if (worst.fraction > max_frac) report_overlap(worst);
+}
+
+void SoftSphereSolver::report_overlap(const WorstOverlap& worst) const {
+  const auto a = static_cast<std::size_t>(worst.a);
+  const Vec3 x = p_.position[a];
+  const std::string where =
+      " at (" + fmt("%.5g", x.x) + ", " + fmt("%.5g", x.y) + ", " + fmt("%.5g", x.z) + ") m";
+  const std::string by = " by " + fmt("%.3g", 100 * worst.fraction) + " % of the " +
+                         (worst.b >= 0 ? "smaller " : "") + "radius (limit " +
+                         fmt("%.3g", 100 * settings_.max_overlap_fraction) + " %)";
+  const std::string step = "soft spheres, step " + std::to_string(counters_.steps) + ": particle";
+  if (worst.b < 0)
+    throw RuntimeError(step + " " + std::to_string(p_.id[a]) + " overlaps wall " +
+                       std::to_string(-1 - worst.b) + " (x-, x+, y-, y+, z-, z+ = 0..5)" + by +
+                       where);
+  throw RuntimeError(step + "s " + std::to_string(p_.id[a]) + " and " +
+                     std::to_string(p_.id[static_cast<std::size_t>(worst.b)]) + " overlap" + by +
+                     where +
+                     ": the spring is too soft for the impact velocities (raise k_n) or the time "
+                     "step too large");
+}
+
+// Which walls each particle touches, from its histories (non-zero only while in contact).
+void SoftSphereSolver::flag_wall_contacts() {
+  wall_touching_.assign(p_.size(), 0);
+  for (std::size_t k = 0; k < wall_history_.size(); ++k)
+    if (norm2(wall_history_[k].normal) > 0) wall_touching_[k / 6] |= 1u << (k % 6);
 }
 
 void SoftSphereSolver::restore(Snapshot s) {
@@ -303,8 +344,7 @@ void SoftSphereSolver::restore(Snapshot s) {
   forces_valid_ = s.forces_valid;
   radius_at_build_ = std::move(s.radius_at_build);
   growth_ = 0;
-  slab_worst_.assign(neighbors_.slabs(), {});
-  slab_contacts_.assign(neighbors_.slabs(), 0);
+  flag_wall_contacts();
 }
 
 void SoftSphereSolver::step() {

@@ -37,10 +37,15 @@ class NeighborList {
   std::int32_t slab_start(std::size_t s) const { return slab_start_[s]; }
   std::int32_t row_start(std::size_t i) const { return row_start_[i]; }
   std::int32_t neighbor(std::size_t k) const { return neighbor_[k]; }
+  const std::int32_t* neighbors() const { return neighbor_.data(); }
+  std::size_t longest_row() const { return longest_row_; }
   std::int32_t pair_class(std::size_t k) const { return class_[k]; }
   double sqrt_m_ab(std::size_t k) const { return sqrt_m_ab_[k]; }
   ContactHistory& history(std::size_t k) { return history_[k]; }
   const ContactHistory& history_at(std::size_t k) const { return history_[k]; }
+  // 1 where pair k touched at the last force evaluation. A history is non-zero only while its
+  // flag is set, so the force loop reads the 48-byte history of touching pairs only.
+  std::uint8_t* touching() { return touching_.data(); }
   std::size_t bytes() const;
 
   // Everything a restart needs to continue bit for bit (checkpoints, dpm/run).
@@ -60,6 +65,7 @@ class NeighborList {
   void sort_by_cell(ParticleState& p, const BoxWalls& box, std::vector<ContactHistory>& walls,
                     std::vector<std::int32_t>& order);
   void carry_history(const std::vector<std::int32_t>& order);
+  void flag_touching();  // the flags from the histories (after a rebuild or a restore)
 
   double skin_;
   std::size_t rebuilds_ = 0;
@@ -70,6 +76,8 @@ class NeighborList {
   std::vector<std::int32_t> row_start_, neighbor_, class_;  // CSR over particles
   std::vector<double> sqrt_m_ab_;
   std::vector<ContactHistory> history_;
+  std::vector<std::uint8_t> touching_;
+  std::size_t longest_row_ = 0;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   // The previous list, in the previous slot numbering, for carrying histories over.
   std::vector<std::int32_t> old_row_start_, old_neighbor_;

@@ -35,19 +35,23 @@ struct ContactForce {
 inline ContactForce contact_force(const SpringDashpot& s, double sqrt_m_ab, double dt,
                                   double delta_n, Vec3 n, Vec3 v_ab, ContactHistory& h) {
   const double vn = dot(v_ab, n);
-  const Vec3 v_t = v_ab - vn * n;                                                 // (3.31, 3.32)
-  const Vec3 f_n = (-s.k_n * delta_n - s.eta_n_per_sqrt_m * sqrt_m_ab * vn) * n;  // (3.36)
-  Vec3 shear = rotate_history(h.shear, h.normal, n);                              // (3.41, 3.42)
+  const Vec3 v_t = v_ab - vn * n;                                            // (3.31, 3.32)
+  const double fn = -s.k_n * delta_n - s.eta_n_per_sqrt_m * sqrt_m_ab * vn;  // (3.36)
+  const Vec3 f_n = fn * n;
+  Vec3 shear = rotate_history(h.shear, h.normal, n);  // (3.41, 3.42)
   shear += dt * v_t;
   const double eta_t = s.eta_t_per_sqrt_m * sqrt_m_ab;
-  Vec3 f_t = -s.k_t * shear - eta_t * v_t;  // (3.39) sticking
-  const double f_t2 = norm2(f_t), limit = s.mu * norm(f_n);
-  if (f_t2 > limit * limit) {  // (3.39) sliding
-    const double vt_norm = norm(v_t);
-    const Vec3 t = vt_norm > 0 ? (1.0 / vt_norm) * v_t : (-1.0 / std::sqrt(f_t2)) * f_t;
-    f_t = -limit * t;
-    shear = (limit / s.k_t) * t;  // (3.41) sliding
-  }
+  Vec3 f_t = -s.k_t * shear - eta_t * v_t;                       // (3.39) sticking
+  const double f_t2 = norm2(f_t), limit = s.mu * std::fabs(fn);  // |f_n|, as |n| = 1
+  // (3.39) sliding: along v_t, or against the sticking force when v_t = 0. Written as selects
+  // rather than branches, so that a batch of contacts runs in SIMD lanes (contact_batch.hpp).
+  const bool slides = f_t2 > limit * limit;
+  const double vt_norm = norm(v_t);
+  const double along_vt = vt_norm > 0 ? 1 / vt_norm : 0;
+  const double against_ft = vt_norm > 0 ? 0 : -1 / std::sqrt(f_t2);
+  const Vec3 t = along_vt * v_t + against_ft * f_t;
+  f_t = select(slides, -limit * t, f_t);
+  shear = select(slides, (limit / s.k_t) * t, shear);  // (3.41) sliding
   h.shear = shear;
   h.normal = n;
   return {f_n, f_t};

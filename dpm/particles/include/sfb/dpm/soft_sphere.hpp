@@ -74,6 +74,9 @@ class SoftSphereSolver final : public ParticleCollisions {
   void forces_and_kick(double dt, double half_kick);
   void rebuild_neighbors();
   [[noreturn]] void report_outside() const;
+  struct WorstOverlap;
+  [[noreturn]] void report_overlap(const WorstOverlap& worst) const;
+  void flag_wall_contacts();
 
   ParticleState& p_;
   std::vector<double> radius_at_build_;  // radii when the neighbour list was built
@@ -84,15 +87,17 @@ class SoftSphereSolver final : public ParticleCollisions {
   std::vector<std::int32_t> species_class_;
   SoftSphereSettings settings_;
   NeighborList neighbors_;
-  std::vector<ContactHistory> wall_history_;  // 6 per particle
-  std::vector<Vec3> r_omega_;                 // r omega per particle, this sub-step
+  std::vector<ContactHistory> wall_history_;      // 6 per particle
+  std::vector<std::uint8_t> wall_touching_;       // bit w set: the history of wall w is live
+  std::vector<std::int32_t> species_wall_class_;  // [6 * species + wall]: contact class or -1
+  std::vector<Vec3> r_omega_;                     // r omega per particle, this sub-step
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   bool forces_valid_ = false;
   // Per slab, filled by the force loop: the worst overlap seen and the contacts counted.
   struct WorstOverlap {
     double fraction = 0;
-    std::int64_t a = -1, b = -1;
+    std::int32_t a = -1, b = -1;  // particles; b < 0: wall -1 - b
   };
   std::vector<WorstOverlap> slab_worst_;
   std::vector<int> slab_contacts_;

@@ -42,5 +42,9 @@ inline double norm2(Vec3 a) {
 inline double norm(Vec3 a) {
   return std::sqrt(dot(a, a));
 }
+// a where `pick`, else b: per component, so it compiles to blends rather than a branch.
+inline Vec3 select(bool pick, Vec3 a, Vec3 b) {
+  return {pick ? a.x : b.x, pick ? a.y : b.y, pick ? a.z : b.z};
+}
 
 }  // namespace sfb::dpm
