@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <random>
@@ -75,6 +76,19 @@ double zmax(const ParticleState& p) {
   return z;
 }
 
+// A hash of the positions' bits: equal hashes mean bit-identical states (thread counts,
+// instruction sets).
+std::uint64_t checksum(const ParticleState& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const Vec3& x : p.position)
+    for (double c : {x.x, x.y, x.z}) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+  return h;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -118,9 +132,10 @@ int main(int argc, char** argv) {
     std::printf(
         "threads %d, skin %.2g m: %ld steps in %.2f s (cpu %.2f s), %.3g particle-steps/s, "
         "zmax %.4f m, %d contacts, %.1f listed pairs per particle, %llu list rebuilds, "
-        "%zu bytes/particle\n",
+        "%zu bytes/particle, state %016llx\n",
         threads, skin, steps, wall, cpu, p.size() * steps / wall, zmax(p), solver.contacts(),
         static_cast<double>(solver.neighbors().pairs()) / static_cast<double>(p.size()),
-        static_cast<unsigned long long>(solver.counters().rebuilds), solver.bytes_per_particle());
+        static_cast<unsigned long long>(solver.counters().rebuilds), solver.bytes_per_particle(),
+        static_cast<unsigned long long>(checksum(p)));
   }
 }
