@@ -10,8 +10,12 @@
 // share of each part of the step. Plus the accuracy-vs-cost rows of docs/accuracy-vs-cost.md
 // (plane Poiseuille flow at 8, 16, 32 cells across).
 // Run: OMP_PROC_BIND=false build-gas/bench/bench_gas --benchmark_min_time=2
+// Instructions per step (repeatable on a shared machine): valgrind --tool=callgrind
+//   --toggle-collect='*measured_step*' build-gas/bench/bench_gas --benchmark_filter=...
+//   --benchmark_min_time=0.01; inclusive Ir of measured_step / its call count.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -24,6 +28,11 @@
 using namespace sfb::dpm;
 
 namespace {
+
+// The timed step, out of line so that callgrind can collect it alone (not the start-up).
+[[gnu::noinline]] StepReport measured_step(GasSolver& gas, const GasSources& src) {
+  return gas.step(src);
+}
 
 GasBoundaries spouting(const StaggeredGrid& g, bool pseudo_2d) {
   const double w = g.extent(0), d = g.extent(1), dx = g.h(0), dy = g.h(1);
@@ -57,7 +66,7 @@ void run(benchmark::State& state, const StaggeredGrid& grid, bool pseudo_2d) {
   double p_iter = 0, m_iter = 0;
   std::int64_t steps = 0;
   for (auto _ : state) {
-    const StepReport r = gas.step(src);
+    const StepReport r = measured_step(gas, src);
     for (int i : r.pressure_iterations) p_iter += i;
     for (int i : r.momentum_iterations) m_iter += i;
     sum.momentum_assembly += r.timings.momentum_assembly;
@@ -85,6 +94,54 @@ void BM_GasStepPseudo2D(benchmark::State& state) {
 }
 void BM_GasStep3D(benchmark::State& state) {
   run(state, StaggeredGrid({21, 14, 100}, {0.3 / 21, 0.2 / 14, 0.01}), false);
+}
+
+// What the solver tolerances cost in accuracy, per step (the spouting start-up amplifies any
+// perturbation, so runs cannot be compared after many steps): from the pseudo-2D spout after
+// 300 tight steps, one step with pressure_tolerance 10^-a and corrector_reduction 10^-b
+// against one with both at 1e-13. Counters: the largest velocity difference over the largest
+// velocity change of the step, and over the time-discretisation error (two steps of dt/2
+// against one of dt); the largest pressure difference over the pressure drop of the column.
+void BM_GasToleranceEffect(benchmark::State& state) {
+  const StaggeredGrid grid({30, 1, 200}, {0.005, 0.015, 0.005});
+  const GasSources src = GasSources::empty(grid);
+  auto solver = [&](double tol, double reduction, double dt) {
+    GasSolverOptions opt;
+    opt.pressure_tolerance = tol;
+    opt.corrector_reduction = reduction;
+    opt.time_step = dt;
+    return GasSolver(grid, spouting(grid, true), GasProperties{}, opt);
+  };
+  GasSolver tight = solver(1e-13, 1e-13, 1e-4);
+  for (int n = 0; n < 300; ++n) tight.step(src);
+  const GasState s0 = tight.state();
+  const double t0 = tight.time();
+  auto from_s0 = [&](GasSolver gas, int steps) {
+    gas.restore(s0, t0, 300);
+    for (int n = 0; n < steps; ++n) gas.step(src);
+    return gas.state();
+  };
+  auto max_diff = [](const GasState& x, const GasState& y) {
+    double d = 0;
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t f = 0; f < x.velocity[a].size(); ++f)
+        d = std::max(d, std::abs(x.velocity[a][f] - y.velocity[a][f]));
+    return d;
+  };
+  const GasState ref = from_s0(solver(1e-13, 1e-13, 1e-4), 1);
+  const GasState half = from_s0(solver(1e-13, 1e-13, 5e-5), 2);
+  GasState s;
+  for (auto _ : state)
+    s = from_s0(solver(std::pow(10.0, -double(state.range(0))),
+                       std::pow(10.0, -double(state.range(1))), 1e-4),
+                1);
+  double dp = 0;
+  for (std::size_t c = 0; c < ref.pressure.size(); ++c)
+    dp = std::max(dp, std::abs(s.pressure[c] - ref.pressure[c]));
+  const auto [lo, hi] = std::minmax_element(ref.pressure.begin(), ref.pressure.end());
+  state.counters["du/step_change"] = max_diff(s, ref) / max_diff(ref, s0);
+  state.counters["du/time_error"] = max_diff(s, ref) / max_diff(half, ref);
+  state.counters["dp/drop"] = dp / (*hi - *lo);
 }
 
 // Plane Poiseuille flow as in tests/dpm/gas/test_poiseuille.cpp: error vs cells across, and
@@ -124,6 +181,15 @@ BENCHMARK(BM_GasStepPseudo2D)
     ->Args({0, 1, 2})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasStep3D)->ArgsProduct({{0, 1}, {1, 2}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GasToleranceEffect)
+    ->Args({10, 13})
+    ->Args({10, 3})
+    ->Args({10, 2})
+    ->Args({8, 3})
+    ->Args({7, 3})
+    ->Args({6, 3})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoiseuilleAccuracy)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -6,8 +6,10 @@
 // i.e. a_P u_P - sum a_nb u_nb = b with a_P - sum a_nb = ((eps rho)^n / dt + beta) V > 0: an
 // M-matrix for any time step and any beta. The outlet face's control volume is the half cell
 // between the top cell centre and the outlet plane.
+#include <algorithm>
 #include <cmath>
 
+#include "gauss_seidel.hpp"
 #include "sfb/core/error.hpp"
 #include "solver_impl.hpp"
 
@@ -163,12 +165,19 @@ void GasSolver::Impl::assemble_momentum(int a, const GasSources& src) {
       }
 }
 
+// Symmetric Gauss-Seidel first (gauss_seidel.hpp); if it converges slowly, BiCGSTAB with
+// the Jacobi preconditioner finishes from where it stopped.
 int GasSolver::Impl::solve_momentum(int a) {
+  double* x = s.velocity[a].data();
+  const int max_sweeps = std::min(kGaussSeidelSweeps, opt.momentum_max_iterations);
+  const detail::GaussSeidelResult gs = detail::symmetric_gauss_seidel(
+      momentum[a], momentum_rhs[a].data(), x, opt.momentum_tolerance, max_sweeps);
+  if (gs.converged && std::isfinite(gs.relative_residual)) return gs.sweeps;
   MomentumKrylov& k = momentum_solver[a];
   k.compute(momentum[a].A);
   k.setTolerance(opt.momentum_tolerance);
   k.setMaxIterations(opt.momentum_max_iterations);
-  Eigen::Map<Eigen::VectorXd> u(s.velocity[a].data(), static_cast<long>(s.velocity[a].size()));
+  Eigen::Map<Eigen::VectorXd> u(x, static_cast<long>(s.velocity[a].size()));
   const Eigen::VectorXd guess = u;
   u = k.solveWithGuess(momentum_rhs[a], guess);
   if (k.info() != Eigen::Success || !u.allFinite()) {
@@ -178,12 +187,13 @@ int GasSolver::Impl::solve_momentum(int a) {
     static const char* names[3] = {"x", "y", "z"};
     throw RuntimeError("gas: " + std::string(names[a]) +
                        "-momentum predictor did not converge in " + when() + " after " +
+                       std::to_string(gs.sweeps) + " Gauss-Seidel sweeps and " +
                        std::to_string(k.iterations()) + " iterations (relative residual " +
                        std::to_string(k.error()) + ", tolerance " +
                        std::to_string(opt.momentum_tolerance) + "); largest residual at " +
                        where_face(a, grid.face_coords(a, static_cast<std::size_t>(worst))));
   }
-  return static_cast<int>(k.iterations());
+  return gs.sweeps + static_cast<int>(k.iterations());
 }
 
 // A further corrector starts from one Jacobi sweep of the momentum equation with the pressure

@@ -6,7 +6,9 @@
 // product with piecewise-constant prolongation, again a 7-point stencil, so variable
 // coefficients (heavy drag) carry over exactly. Smoother: one red-black Gauss-Seidel sweep
 // before and one in reverse colour order after the coarse correction (symmetric);
-// the coarsest level is solved by dense Cholesky. Internal to sfb_dpm_gas.
+// the coarsest level is solved by dense Cholesky. All of it works on the stencil arrays
+// (no sparse-matrix products) and reuses its storage from step to step: no allocation once
+// the levels exist. Internal to sfb_dpm_gas.
 #include <Eigen/Dense>
 
 #include <vector>
@@ -21,38 +23,40 @@ class MultigridCg final : public PressureLinearSolver {
   void prepare(const StencilMatrix& M) override;
   SolveStats solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                    int max_iterations) override;
-  int levels() const { return static_cast<int>(levels_.size()); }
+  int levels() const { return levels_; }
 
  private:
   struct Level {
     Int3 n{};
-    std::vector<double> diag, inv_diag;
-    std::array<std::vector<double>, 3> off;  // coupling of c and c + e_a (a positive number)
-    std::array<int, 3> coarsen{};            // aggregate 2 along this axis for the next level
-    std::vector<double> b, r;
+    std::size_t cells = 0;
+    std::array<int, 3> coarsen{};  // aggregate 2 along this axis for the next level
+    std::vector<double> diag, inv_diag, b, r;
     std::vector<int> parent;  // the coarse cell each cell aggregates into
-    // x and the couplings padded with `pad` zeros on both sides, so the stencil loops need no
-    // bounds tests (a coupling across a boundary is 0).
+    // x and the couplings (of c and c + e_a, positive) padded with `pad` zeros on both sides,
+    // so the stencil loops need no bounds tests (a coupling across a boundary is 0).
     std::size_t pad = 0;
     std::vector<double> xp;
     std::array<std::vector<double>, 3> offp;
     double* x() { return xp.data() + pad; }
-    std::size_t size() const { return diag.size(); }
+    const double* off(int a) const { return offp[a].data() + pad; }
+    double* off(int a) { return offp[a].data() + pad; }
     std::size_t index(int i, int j, int k) const {
       return static_cast<std::size_t>(i) +
              static_cast<std::size_t>(n[0]) * (j + std::size_t(n[1]) * k);
     }
+    void resize(Int3 dims);  // keeps the storage when the size is unchanged
   };
+  void choose_coarsening(Level& fine) const;
   void build_coarse(const Level& fine, Level& coarse);
-  void residual(Level& L);
-  void sweep(Level& L, bool forward);
-  void vcycle(std::size_t l);
+  void vcycle(int l);
 
   Int3 fine_cells_;
-  const StencilMatrix* matrix_ = nullptr;
-  std::vector<Level> levels_;
+  std::vector<Level> store_;  // levels 0 .. levels_ - 1 in use
+  int levels_ = 0;
+  Eigen::MatrixXd dense_;
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
-  Eigen::VectorXd r_, z_, p_, q_;
+  Eigen::VectorXd coarse_b_;
+  std::vector<double> r_, pp_, q_;  // CG vectors; pp_ padded like a level's x
 };
 
 }  // namespace sfb::dpm::detail

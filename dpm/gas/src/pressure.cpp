@@ -8,6 +8,7 @@
 // is a symmetric M-matrix system for p': diagonal eps psi V / dt + sum c_f, off-diagonal -c_f,
 // Dirichlet p' = 0 on the outlet plane. The corrected face fluxes F = F* - c_f dp' are the
 // ones stored, so the cells' mass balance holds to the solver's tolerance.
+#include <algorithm>
 #include <cmath>
 
 #include "sfb/core/error.hpp"
@@ -45,6 +46,7 @@ double GasSolver::Impl::assemble_pressure() {
         const auto& sl = pressure.slot[c];
         double diag = s.porosity[c] * psi * V / dt;
         double residual = (s.porosity[c] * s.density[c] - mass_old[c]) * V / dt;
+        double row_sum = 0;  // of A: diag - the neighbours' couplings
         for (int a = 0; a < 3; ++a) {
           const long f = i + fs[a][1] * j + fs[a][2] * k;  // low face; high face f + fs[a][a]
           const long fh = f + fs[a][a];
@@ -53,8 +55,11 @@ double GasSolver::Impl::assemble_pressure() {
           const int plo = sl[detail::neighbour_slot(a, -1)], phi = sl[detail::neighbour_slot(a, 1)];
           if (plo >= 0) val[plo] = -coef[a][f];
           if (phi >= 0) val[phi] = -coef[a][fh];
+          row_sum -= (plo >= 0 ? coef[a][f] : 0.0) + (phi >= 0 ? coef[a][fh] : 0.0);
         }
+        row_sum += diag;
         val[sl[0]] = diag;
+        pressure_row_sum[c] = row_sum;
         pressure_rhs[c] = -residual;
       }
   // Tolerance scale: the mass throughflow, or the gas mass per step if nothing flows.
@@ -69,9 +74,9 @@ double GasSolver::Impl::assemble_pressure() {
 }
 
 int GasSolver::Impl::solve_pressure(int corrector, double scale) {
-  const double n = static_cast<double>(grid.cells());
-  // sum |r| <= sqrt(N) ||r||_2, so this 2-norm bound meets the 1-norm tolerance.
-  const double tolerance = opt.pressure_tolerance * scale / std::sqrt(n);
+  double tolerance = opt.pressure_tolerance * scale;  // on sum |mass residual|
+  if (corrector < opt.correctors)                     // only feeds the next corrector
+    tolerance = std::max(tolerance, opt.corrector_reduction * pressure_rhs.lpNorm<1>());
   pressure_correction.setZero();
   const detail::SolveStats st = pressure_solver->solve(pressure_rhs, pressure_correction, tolerance,
                                                        opt.pressure_max_iterations);
@@ -82,11 +87,28 @@ int GasSolver::Impl::solve_pressure(int corrector, double scale) {
     throw RuntimeError(
         "gas: pressure correction " + std::to_string(corrector) + " did not converge in " + when() +
         " after " + std::to_string(st.iterations) + " iterations: mass residual " +
-        std::to_string(r.lpNorm<1>()) + " kg s-1 (tolerance " +
-        std::to_string(opt.pressure_tolerance * scale) + "); largest " + std::to_string(largest) +
-        " kg s-1 in " + where_cell(grid.cell_coords(static_cast<std::size_t>(worst))));
+        std::to_string(r.lpNorm<1>()) + " kg s-1 (tolerance " + std::to_string(tolerance) +
+        "); largest " + std::to_string(largest) + " kg s-1 in " +
+        where_cell(grid.cell_coords(static_cast<std::size_t>(worst))));
   }
+  close_global_balance();
   return st.iterations;
+}
+
+// The cells' residuals r = b - A p' sum to the step's global mass error. A uniform shift dp of
+// p' changes that sum by -dp sum_c (A 1)_c (the gas's compressibility and the outlet faces),
+// so dp = sum r / sum (A 1) closes the global balance to round-off whatever the solver's
+// tolerance; each cell's residual moves by dp (A 1)_c, together by at most |sum r|.
+// sum_c (A p')_c = sum_c (A 1)_c p'_c since A is symmetric.
+void GasSolver::Impl::close_global_balance() {
+  double sum_r = 0, sum_w = 0;
+  const long nc = static_cast<long>(grid.cells());
+  for (long c = 0; c < nc; ++c) {
+    sum_r += pressure_rhs[c] - pressure_row_sum[c] * pressure_correction[c];
+    sum_w += pressure_row_sum[c];
+  }
+  if (!(sum_w > 0)) return;  // no outlet and incompressible: nothing to shift against
+  pressure_correction.array() += sum_r / sum_w;
 }
 
 void GasSolver::Impl::apply_pressure_correction() {

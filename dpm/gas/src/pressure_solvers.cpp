@@ -1,5 +1,7 @@
 #include "pressure_solvers.hpp"
 
+#include <cmath>
+
 #include "multigrid.hpp"
 
 namespace sfb::dpm::detail {
@@ -16,12 +18,13 @@ class EigenCg final : public PressureLinearSolver {
   }
   SolveStats solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                    int max_iterations) override {
-    const double norm = b.norm();
-    if (norm <= tolerance) {
+    // Eigen stops on the relative 2-norm: sum |r| <= sqrt(N) ||r||_2 makes this bound enough.
+    const double norm = b.norm(), bound = tolerance / std::sqrt(static_cast<double>(b.size()));
+    if (norm <= bound) {
       x.setZero();
       return {0, true};
     }
-    cg_.setTolerance(tolerance / norm);
+    cg_.setTolerance(bound / norm);
     cg_.setMaxIterations(max_iterations);
     x = cg_.solveWithGuess(b, x);
     return {static_cast<int>(cg_.iterations()), cg_.info() == Eigen::Success};

@@ -23,7 +23,8 @@ class PressureLinearSolver {
   virtual ~PressureLinearSolver() = default;
   // Recomputes the preconditioner for the matrix's current values.
   virtual void prepare(const StencilMatrix& M) = 0;
-  // Solves A x = b from the guess in x until ||b - A x||_2 <= tolerance.
+  // Solves A x = b from the guess in x until sum |b - A x| <= tolerance (the cells' mass
+  // residual, kg s-1).
   virtual SolveStats solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                            int max_iterations) = 0;
 };

@@ -28,6 +28,8 @@ void check_options(const GasSolverOptions& o, const GasProperties& gas) {
   if (!(o.time_step > 0) || !std::isfinite(o.time_step)) bad("time_step", "a time step > 0 s");
   if (o.correctors < 1) bad("correctors", "at least 1 pressure corrector");
   if (!(o.pressure_tolerance > 0)) bad("pressure_tolerance", "a tolerance > 0");
+  if (!(o.corrector_reduction > 0 && o.corrector_reduction <= 1))
+    bad("corrector_reduction", "a fraction in (0, 1]");
   if (!(o.momentum_tolerance > 0)) bad("momentum_tolerance", "a tolerance > 0");
   if (o.pressure_max_iterations < 1) bad("pressure_max_iterations", "at least 1");
   if (o.momentum_max_iterations < 1) bad("momentum_max_iterations", "at least 1");
@@ -131,6 +133,7 @@ void GasSolver::Impl::build_patterns() {
   });
   pressure_rhs = Eigen::VectorXd::Zero(static_cast<long>(g.cells()));
   pressure_correction = Eigen::VectorXd::Zero(static_cast<long>(g.cells()));
+  pressure_row_sum.assign(g.cells(), 0.0);
 }
 
 void GasSolver::Impl::set_boundary_velocities(double t) {

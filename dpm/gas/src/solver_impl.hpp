@@ -23,6 +23,9 @@ inline bool is_unknown(FaceKind k) {
 // saves (bench/bench_gas.cpp), and far more on a machine with more threads than free cores.
 inline constexpr long kParallelMin = 40000;
 
+// Symmetric Gauss-Seidel sweeps of a momentum predictor before BiCGSTAB takes over.
+inline constexpr int kGaussSeidelSweeps = 30;
+
 using MomentumKrylov = Eigen::BiCGSTAB<detail::SparseMatrix, Eigen::DiagonalPreconditioner<double>>;
 
 struct GasSolver::Impl {
@@ -53,6 +56,7 @@ struct GasSolver::Impl {
   std::array<MomentumKrylov, 3> momentum_solver;
   detail::StencilMatrix pressure;
   Eigen::VectorXd pressure_rhs, pressure_correction;
+  std::vector<double> pressure_row_sum;  // sum over each row of the pressure matrix
   std::unique_ptr<detail::PressureLinearSolver> pressure_solver;
 
   // Porosity of a cell index clamped into the grid (ghosts copy their neighbour).
@@ -74,6 +78,7 @@ struct GasSolver::Impl {
   void momentum_sweep(int axis);
   double assemble_pressure();  // returns the mass-flow scale of the tolerance, kg s-1
   int solve_pressure(int corrector, double scale);
+  void close_global_balance();
   void apply_pressure_correction();
   void check_state() const;
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -188,18 +189,23 @@ TEST(GasOutput, FieldsAndProbesFollowTheSchema) {
 
 #ifdef _OPENMP
 TEST(GasSolver, SameResultWithOneAndTwoThreads) {
-  auto run = [](int threads) {
+  // The small grid runs every loop on one thread; the tall one (44,000 cells) is above the
+  // threshold where the assembly loops go parallel (solver_impl.hpp kParallelMin).
+  auto run = [](int threads, const StaggeredGrid& g, int steps) {
     omp_set_num_threads(threads);
-    const StaggeredGrid g({15, 1, 30}, {0.01, 0.015, 0.01});
     GasSolver gas(g, test::spout_bed(65, 1.5, 0.015, true), test::air(true));
     const GasSources src = GasSources::empty(g);
-    for (int n = 0; n < 20; ++n) gas.step(src);
+    for (int n = 0; n < steps; ++n) gas.step(src);
     return gas.state();
   };
   const int before = omp_get_max_threads();
-  const GasState one = run(1), two = run(2);
+  for (const auto& [grid, steps] :
+       {std::pair{StaggeredGrid({15, 1, 30}, {0.01, 0.015, 0.01}), 20},
+        std::pair{StaggeredGrid({40, 1, 1100}, {0.00375, 0.015, 0.005}), 3}}) {
+    const GasState one = run(1, grid, steps), two = run(2, grid, steps);
+    EXPECT_EQ(one.pressure, two.pressure);
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(one.velocity[a], two.velocity[a]);
+  }
   omp_set_num_threads(before);
-  EXPECT_EQ(one.pressure, two.pressure);
-  for (int a = 0; a < 3; ++a) EXPECT_EQ(one.velocity[a], two.velocity[a]);
 }
 #endif

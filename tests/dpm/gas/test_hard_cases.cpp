@@ -182,10 +182,12 @@ GasSolver failing_solver(bool pressure) {
   GasBoundaries bc;
   bc.inflow.push_back(test::whole_bottom(grid, 1.5));
   GasSolverOptions opt;
-  if (pressure)
+  if (pressure) {
     opt.pressure_max_iterations = 1;
-  else
+  } else {  // one Gauss-Seidel sweep alone can meet 1e-7 here, not 1e-15
     opt.momentum_max_iterations = 1;
+    opt.momentum_tolerance = 1e-15;
+  }
   return GasSolver(grid, bc, test::air(true), opt);
 }
 

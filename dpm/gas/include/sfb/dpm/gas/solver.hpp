@@ -9,8 +9,9 @@
 //      continuity equation (3.1 with 3.3), solved by multigrid-preconditioned CG; velocities,
 //      mass fluxes and densities corrected; a further corrector starts from one Jacobi sweep
 //      of the momentum equation with the corrected pressure.
-// Mass balance: the stored face mass fluxes satisfy the discrete continuity equation to the
-// pressure solver's tolerance, so inflow = outflow + d(mass)/dt holds to that tolerance.
+// Mass balance: the stored face mass fluxes satisfy each cell's discrete continuity equation
+// to the pressure solver's tolerance, and their sum (inflow = outflow + d(mass)/dt) to
+// round-off.
 // Failures (a linear solve that does not converge, NaN, runaway velocity, negative pressure)
 // throw sfb::RuntimeError naming the step, the quantity and the place (exit status 1).
 #include <array>
@@ -43,7 +44,13 @@ struct GasSolverOptions {
   PressureSolverKind pressure_solver = PressureSolverKind::cg_multigrid;
   // The pressure correction is converged when the sum over cells of |mass residual| is below
   // this fraction of the mass throughflow (kg s-1 in + out; the gas mass per step if none).
-  double pressure_tolerance = 1e-10;
+  // The global balance (inflow = outflow + d(mass)/dt) closes to round-off whatever this is:
+  // a uniform shift of the correction takes up the residuals' sum (docs/gas.md).
+  double pressure_tolerance = 1e-8;
+  // A corrector before the last only feeds the next one (whose momentum sweep changes the
+  // velocities again): it stops once sum |mass residual| is below this fraction of its
+  // initial value (or at pressure_tolerance). The last corrector always meets the tolerance.
+  double corrector_reduction = 1e-3;
   int pressure_max_iterations = 1000;
   double momentum_tolerance = 1e-7;  // relative residual of each momentum predictor
   int momentum_max_iterations = 200;
