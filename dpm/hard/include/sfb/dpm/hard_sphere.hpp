@@ -113,7 +113,7 @@ class HardSphereSolver final : public ParticleCollisions {
  private:
   // What a pair prediction reads, in one 64-byte line: the position at time t (the "time
   // already moved" of 3.5.1), the velocity and the radius.
-  struct Flight {
+  struct alignas(64) Flight {  // aligned, so that it is one line and not two
     Vec3 x;
     double t;
     Vec3 v;
