@@ -5,6 +5,7 @@ add_library(sfb_dpm_gas
   src/sources.cpp
   src/convection.cpp
   src/momentum.cpp
+  src/momentum_assembly.cpp
   src/gauss_seidel.cpp
   src/pressure.cpp
   src/pressure_solvers.cpp

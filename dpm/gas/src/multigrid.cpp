@@ -158,9 +158,17 @@ void MultigridCg::build_coarse(const Level& f, Level& c) {
       }
 }
 
-// x = V(b) from x = 0: red then black, the coarse correction, black then red (symmetric, so
-// a fixed SPD preconditioner for CG). After the black half sweep the black cells' residual is
-// zero, so only the red cells' residual is computed and restricted.
+// Symmetric sweeps of the smoother on the finest level and on the coarse ones. Coarse sweeps
+// are cheap (the levels shrink) and make the coarse correction better: one more on the coarse
+// levels took the pseudo-2D step from 21 to 17 CG iterations and 44.5 M to 41.0 M
+// instructions (3-D: 16 to 14, -0.6 %); more sweeps on the finest level cost more than they
+// save (bench/bench_gas.cpp, docs/accuracy-vs-cost.md "Gas solver").
+constexpr int kFineSweeps = 1;
+constexpr int kCoarseSweeps = 2;
+
+// x = V(b) from x = 0: (red then black) x sweeps, the coarse correction, (black then red) x
+// sweeps: symmetric, so a fixed SPD preconditioner for CG. After a black half sweep the black
+// cells' residual is zero, so only the red cells' residual is computed and restricted.
 void MultigridCg::vcycle(int l) {
   Level& L = store_[l];
   double* x = L.x();
@@ -180,8 +188,11 @@ void MultigridCg::vcycle(int l) {
     else
       half_sweep<false>(st, L.n, b, inv, x, colour, first);
   };
-  half(0, true);
-  half(1, false);
+  const int sweeps = l == 0 ? kFineSweeps : kCoarseSweeps;
+  for (int s = 0; s < sweeps; ++s) {
+    half(0, s == 0);
+    half(1, false);
+  }
   Level& C = store_[l + 1];
   std::fill(C.b.begin(), C.b.end(), 0.0);
   const int* parent = L.parent.data();
@@ -197,8 +208,10 @@ void MultigridCg::vcycle(int l) {
   vcycle(l + 1);
   const double* xc = C.x();
   for (std::size_t p = 0; p < L.cells; ++p) x[p] += xc[parent[p]];
-  half(1, false);
-  half(0, false);
+  for (int s = 0; s < sweeps; ++s) {
+    half(1, false);
+    half(0, false);
+  }
 }
 
 // Preconditioned CG until sum |b - A x| <= tolerance. The residual lives in level 0's b (the

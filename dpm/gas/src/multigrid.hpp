@@ -4,8 +4,9 @@
 // levels aggregate 2 cells along every axis whose coupling is strong (semi-coarsening, so
 // cells much thinner than tall coarsen across first); the coarse operator is the Galerkin
 // product with piecewise-constant prolongation, again a 7-point stencil, so variable
-// coefficients (heavy drag) carry over exactly. Smoother: one red-black Gauss-Seidel sweep
-// before and one in reverse colour order after the coarse correction (symmetric);
+// coefficients (heavy drag) carry over exactly. Smoother: red-black Gauss-Seidel sweeps before
+// and as many in reverse colour order after the coarse correction (symmetric), one on the
+// finest level and two on the coarse ones;
 // the coarsest level is solved by dense Cholesky. All of it works on the stencil arrays
 // (no sparse-matrix products) and reuses its storage from step to step: no allocation once
 // the levels exist. Internal to sfb_dpm_gas.

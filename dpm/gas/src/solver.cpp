@@ -77,6 +77,7 @@ GasSolver::Impl::Impl(const StaggeredGrid& g, const GasBoundaries& b, const GasP
   if (!std::isfinite(b.outlet_pressure))
     throw InputError("", "gas boundaries: outlet_pressure", "a finite pressure (Pa)");
   classify_faces();
+  classify_momentum_boundaries();
   build_patterns();
   pressure_solver = detail::make_pressure_solver(opt.pressure_solver, g.counts());
 }

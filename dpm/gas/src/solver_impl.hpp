@@ -39,6 +39,10 @@ struct GasSolver::Impl {
   CellFlags flags;
   std::array<std::vector<FaceKind>, 3> face_kind;
   std::array<std::vector<int>, 3> face_section;  // inflow section of an inflow face, else -1
+  // Per unknown face, what lies beyond each side s = 2 axis + (side > 0) of its control volume
+  // where that is a boundary: bit s a no-slip wall or inflow (tangential velocity 0), bit 6 + s
+  // the outlet (stress-free). Fixed by the boundaries; read by the momentum assembly.
+  std::array<std::vector<std::uint16_t>, 3> momentum_boundary;
   std::array<bool, 3> has_unknowns{};
 
   GasState s;
@@ -51,6 +55,7 @@ struct GasSolver::Impl {
   std::array<std::vector<double>, 3> eps_face, rho_face, erho_face_old, a_c, coef;
   std::array<Eigen::VectorXd, 3> sweep_residual;
   std::vector<double> step_pressure;  // p^n, at the start of the step
+  std::vector<double> normal_stress;  // explicit normal stress per cell (momentum assembly)
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
   std::array<MomentumKrylov, 3> momentum_solver;
@@ -67,6 +72,7 @@ struct GasSolver::Impl {
   double eps_at(const Int3& c) const { return s.porosity[grid.cell(clamp_cell(c))]; }
 
   void classify_faces();
+  void classify_momentum_boundaries();  // momentum_boundary, after classify_faces
   void build_patterns();
   void set_boundary_velocities(double t);
   void interpolate_to_faces();  // eps_face (current porosity), rho_face (current density)
