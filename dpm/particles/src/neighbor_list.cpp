@@ -86,11 +86,7 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
     visit(i, [&](std::int32_t) { ++count; });
     row_start_[i + 1] = count;
   }
-  longest_row_ = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    longest_row_ = std::max(longest_row_, static_cast<std::size_t>(row_start_[i + 1]));
-    row_start_[i + 1] += row_start_[i];
-  }
+  for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
   const std::size_t pairs = static_cast<std::size_t>(row_start_[n]);
   neighbor_.resize(pairs);
   class_.resize(pairs);
@@ -107,7 +103,7 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
     });
   }
   carry_history(order);
-  flag_touching();
+  derive_from_list();
   built_at_ = p.position;
   ++rebuilds_;
 }
@@ -132,7 +128,11 @@ void NeighborList::carry_history(const std::vector<std::int32_t>& order) {
   }
 }
 
-void NeighborList::flag_touching() {
+void NeighborList::derive_from_list() {
+  longest_row_ = 0;
+  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i)
+    longest_row_ =
+        std::max(longest_row_, static_cast<std::size_t>(row_start_[i + 1] - row_start_[i]));
   touching_.resize(history_.size());
   for (std::size_t k = 0; k < history_.size(); ++k) touching_[k] = norm2(history_[k].normal) > 0;
 }
@@ -160,16 +160,12 @@ void NeighborList::restore(Snapshot s) {
   cell_start_ = std::move(s.cell_start);
   slab_start_ = std::move(s.slab_start);
   row_start_ = std::move(s.row_start);
-  longest_row_ = 0;
-  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i)
-    longest_row_ =
-        std::max(longest_row_, static_cast<std::size_t>(row_start_[i + 1] - row_start_[i]));
   neighbor_ = std::move(s.neighbor);
   class_ = std::move(s.pair_class);
   sqrt_m_ab_ = std::move(s.sqrt_m_ab);
   history_ = std::move(s.history);
-  flag_touching();
   built_at_ = std::move(s.built_at);
+  derive_from_list();
 }
 
 std::size_t NeighborList::bytes() const {

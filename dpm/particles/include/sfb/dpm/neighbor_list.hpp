@@ -65,7 +65,8 @@ class NeighborList {
   void sort_by_cell(ParticleState& p, const BoxWalls& box, std::vector<ContactHistory>& walls,
                     std::vector<std::int32_t>& order);
   void carry_history(const std::vector<std::int32_t>& order);
-  void flag_touching();  // the flags from the histories (after a rebuild or a restore)
+  // The longest row and the touching flags (from the histories), after a rebuild or a restore.
+  void derive_from_list();
 
   double skin_;
   std::size_t rebuilds_ = 0;
