@@ -27,9 +27,9 @@ void EventQueue::sift_down(std::int32_t at) {
   for (;;) {
     std::int32_t child = 2 * at + 1;
     if (child >= n) break;
-    if (child + 1 < n &&
-        before(heap_[static_cast<std::size_t>(child + 1)], heap_[static_cast<std::size_t>(child)]))
-      ++child;
+    if (child + 1 < n)  // the earlier child, chosen without a branch
+      child += before(heap_[static_cast<std::size_t>(child + 1)],
+                      heap_[static_cast<std::size_t>(child)]);
     if (!before(heap_[static_cast<std::size_t>(child)], e)) break;
     place(at, heap_[static_cast<std::size_t>(child)]);
     at = child;

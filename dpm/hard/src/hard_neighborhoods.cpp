@@ -166,7 +166,7 @@ const std::vector<std::int32_t>& Neighborhoods::move(std::int32_t i, Vec3 x) {
 
   // The 27 cells around, column by column along z (contiguous in memory), skipping the
   // columns and end cells farther from x than any partner can be.
-  fresh_.clear();
+  std::size_t found = 0;  // partners in fresh_[0 .. found)
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const int iz = cell % nz, iy = (cell / nz) % ny, ix = cell / (nz * ny);
   // Distances from x to the faces of its cell, below and above, per axis (>= 0).
@@ -192,16 +192,22 @@ const std::vector<std::int32_t>& Neighborhoods::move(std::int32_t i, Vec3 x) {
         const int c = (cx * ny + cy) * nz + cz;
         const std::int32_t* m = cell_begin(c);
         const std::int32_t* const e = m + cell_count_[static_cast<std::size_t>(c)];
+        // Without a branch on the distance, which goes either way unpredictably: every
+        // member is written, and the count advances over the ones within reach.
+        const auto members = static_cast<std::size_t>(e - m);
+        if (found + members > fresh_.size()) fresh_.resize(2 * (found + members));
         for (; m != e; ++m) {
           const Ball& b = ball_[static_cast<std::size_t>(*m)];
           const double reach = ri + b.r;
-          if (norm2(b.c - x) < reach * reach && *m != i) fresh_.push_back(*m);
+          fresh_[found] = *m;
+          found += (norm2(b.c - x) < reach * reach) & (*m != i);
         }
       }
     }
   }
   count_[ui] = 0;
-  for (std::int32_t j : fresh_) {
+  for (std::size_t k = 0; k < found; ++k) {
+    const std::int32_t j = fresh_[k];
     add(i, j);
     std::uint32_t& mj = mark_[static_cast<std::size_t>(j)];
     if (mj == was)

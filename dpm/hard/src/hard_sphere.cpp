@@ -189,10 +189,12 @@ bool HardSphereSolver::take_state() {
                  static_cast<double>(counters_.neighborhood_moves - moves_at_setup_) >
                      kMovesPerRebuild * static_cast<double>(n);
   std::size_t first = n;  // the first particle the caller changed since the last step
-  for (std::size_t i = 0; i < n && !rebuild && first == n; ++i) {
-    rebuild = p_.radius[i] != f_[i].r || p_.inv_mass[i] != body_[i].inv_mass ||
-              p_.inv_inertia[i] != body_[i].inv_inertia || p_.species[i] != body_[i].species;
-    if (!same(p_.position[i], f_[i].x) || !same(p_.velocity[i], f_[i].v)) first = i;
+  if (!rebuild) {
+    const std::size_t k = first_changed();
+    if (k < n) {
+      rebuild = !same_body(k);
+      if (!same(p_.position[k], f_[k].x) || !same(p_.velocity[k], f_[k].v)) first = k;
+    }
   }
   if (rebuild) {
     for (std::size_t i = 0; i < n; ++i) check(i);
@@ -201,8 +203,7 @@ bool HardSphereSolver::take_state() {
   }
   std::vector<std::int32_t> moved_by_caller;
   for (std::size_t i = first; i < n; ++i) {
-    rebuild = rebuild || p_.radius[i] != f_[i].r || p_.inv_mass[i] != body_[i].inv_mass ||
-              p_.inv_inertia[i] != body_[i].inv_inertia || p_.species[i] != body_[i].species;
+    rebuild = rebuild || !same_body(i);
     const bool moved = !same(p_.position[i], f_[i].x);
     if (!moved && same(p_.velocity[i], f_[i].v)) continue;
     check(i);
@@ -218,12 +219,42 @@ bool HardSphereSolver::take_state() {
   return first < n;
 }
 
+// Whether the caller left particle i's radius, masses and species as the solver has them.
+bool HardSphereSolver::same_body(std::size_t i) const {
+  return p_.radius[i] == f_[i].r && p_.inv_mass[i] == body_[i].inv_mass &&
+         p_.inv_inertia[i] == body_[i].inv_inertia && p_.species[i] == body_[i].species;
+}
+
+// The first particle whose state differs from the solver's copy, or n. Most steps nothing
+// changed, and every particle is compared: in blocks, without branches (bitwise |), and only a
+// block that differs is searched.
+std::size_t HardSphereSolver::first_changed() const {
+  constexpr std::size_t kBlock = 64;
+  const std::size_t n = p_.size();
+  auto differs = [&](std::size_t i) {
+    const Vec3 x = p_.position[i], v = p_.velocity[i];
+    const Flight& f = f_[i];
+    const Body& b = body_[i];
+    return (x.x != f.x.x) | (x.y != f.x.y) | (x.z != f.x.z) | (v.x != f.v.x) | (v.y != f.v.y) |
+           (v.z != f.v.z) | (p_.radius[i] != f.r) | (p_.inv_mass[i] != b.inv_mass) |
+           (p_.inv_inertia[i] != b.inv_inertia) | (p_.species[i] != b.species);
+  };
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t end = std::min(n, start + kBlock);
+    bool any = false;
+    for (std::size_t i = start; i < end; ++i) any |= differs(i);
+    if (any)
+      for (std::size_t i = start; i < end; ++i)
+        if (differs(i)) return i;
+  }
+  return n;
+}
+
 // Particle i's next event from now: the earliest of its walls, its neighbourhood boundary and
 // its partners (eq. 3.55).
 void HardSphereSolver::predict(std::int32_t i) {
   const std::int32_t* const first = nbh_.begin(i);
   const std::int32_t* const end = nbh_.end(i);
-  for (const std::int32_t* k = first; k != end; ++k) __builtin_prefetch(&f_[*k]);
   const Flight a = f_[i];
   const Vec3 x = a.x + (now_ - a.t) * a.v;
   double best = INFINITY;
@@ -255,30 +286,9 @@ void HardSphereSolver::predict(std::int32_t i) {
       with = kLeaveNeighborhood;
     }
   }
-  // Partners: eq. 3.55 with b = r.v, c = r^2 - sigma^2 in the form free of cancellation,
-  // s = c / (-b + sqrt(b^2 - v^2 c)). A pair can meet before `best` only if
-  // |r + v best|^2 <= sigma^2, so c + 2 b best <= 0: one test that also drops the receding pairs
-  // (b >= 0) that do not touch, and saves the root for most partners.
-  for (const std::int32_t* k = first; k != end; ++k) {
-    const Flight& o = f_[*k];
-    const Vec3 r = x - (o.x + (now_ - o.t) * o.v);  // r_ab now
-    const Vec3 v = a.v - o.v;
-    const double b = dot(r, v);
-    const double sigma = a.r + o.r;
-    const double c = norm2(r) - sigma * sigma;
-    if (c + 2 * b * best > 0) continue;
-    if (b >= 0) continue;  // moving apart: no collision (3.55), even if touching
-    double s = 0;          // touching or overlapping while approaching: now
-    if (c > 0) {
-      const double disc = b * b - norm2(v) * c;
-      if (disc <= 0) continue;  // they pass
-      s = c / (std::sqrt(disc) - b);
-    }
-    if (s < best) {
-      best = s;
-      with = *k;
-    }
-  }
+  const PartnerCollision partner = earliest_partner_collision(
+      {x, a.t, a.v, a.r}, i, f_.data(), first, static_cast<std::int32_t>(end - first), now_, best);
+  if (partner.with >= 0) best = partner.s, with = partner.with;
   counters_.predictions += static_cast<std::uint64_t>(end - first);
   const auto ui = static_cast<std::size_t>(i);
   event_[ui] = {now_ + best, with, with >= 0 ? body_[static_cast<std::size_t>(with)].version : 0,

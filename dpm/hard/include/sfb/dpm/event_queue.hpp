@@ -59,8 +59,10 @@ class EventQueue {
     double time;
     std::int32_t who;
   };
+  // Bitwise, not short-circuit: the heap's comparisons go either way unpredictably, and
+  // this compiles without branches.
   static bool before(const Entry& a, const Entry& b) {
-    return a.time < b.time || (a.time == b.time && a.who < b.who);
+    return (a.time < b.time) | ((a.time == b.time) & (a.who < b.who));
   }
   void place(std::int32_t at, const Entry& e) {
     heap_[static_cast<std::size_t>(at)] = e;

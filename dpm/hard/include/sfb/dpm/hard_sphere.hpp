@@ -35,6 +35,7 @@
 #include "sfb/dpm/collision_model.hpp"
 #include "sfb/dpm/contact_table.hpp"
 #include "sfb/dpm/event_queue.hpp"
+#include "sfb/dpm/hard_flight.hpp"
 #include "sfb/dpm/hard_neighborhoods.hpp"
 #include "sfb/dpm/particle_state.hpp"
 
@@ -111,19 +112,12 @@ class HardSphereSolver final : public ParticleCollisions {
   std::size_t bytes_per_particle() const;
 
  private:
-  // What a pair prediction reads, in one 64-byte line: the position at time t (the "time
-  // already moved" of 3.5.1), the velocity and the radius.
-  struct alignas(64) Flight {  // aligned, so that it is one line and not two
-    Vec3 x;
-    double t;
-    Vec3 v;
-    double r;
-  };
-
   void check_start() const;
   void choose_skin();
   void setup();
   bool take_state();
+  bool same_body(std::size_t i) const;
+  std::size_t first_changed() const;
   void predict(std::int32_t i);
   void predict_all();
   Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }

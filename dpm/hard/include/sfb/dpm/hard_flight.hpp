@@ -1,0 +1,32 @@
+#pragma once
+// A hard sphere's straight-line flight between events (thesis 3.5.1) and the pair collision
+// times of eq. 3.55 evaluated against a whole neighbour list at once.
+#include <cstdint>
+
+#include "sfb/dpm/vec3.hpp"
+
+namespace sfb::dpm {
+
+// What a pair prediction reads, in one 64-byte line: the position at time t (the "time
+// already moved" of 3.5.1), the velocity and the radius.
+struct alignas(64) Flight {  // aligned, so that it is one line and not two
+  Vec3 x;
+  double t;
+  Vec3 v;
+  double r;
+};
+
+// The earliest collision (eq. 3.55) of sphere `a` (position at `now`, velocity, radius; slot
+// `self`) with one of f[partners[0 .. count)] that comes before `before` (s from now): the
+// partner's slot, or -1 if none does, and the time. A pair touching or overlapping while
+// approaching meets now (s = 0). Ties go to the partner listed first. Built for several
+// instruction sets and picked at run time; with contraction off, each gives the same bits.
+struct PartnerCollision {
+  std::int32_t with;
+  double s;
+};
+PartnerCollision earliest_partner_collision(const Flight& a, std::int32_t self, const Flight* f,
+                                            const std::int32_t* partners, std::int32_t count,
+                                            double now, double before);
+
+}  // namespace sfb::dpm
