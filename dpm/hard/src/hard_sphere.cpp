@@ -1,6 +1,7 @@
 #include "sfb/dpm/hard_sphere.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 
@@ -226,26 +227,30 @@ bool HardSphereSolver::same_body(std::size_t i) const {
 }
 
 // The first particle whose state differs from the solver's copy, or n. Most steps nothing
-// changed, and every particle is compared: in blocks, without branches (bitwise |), and only a
-// block that differs is searched.
+// changed, and every particle is compared: bit for bit (so a NaN counts as a change), in
+// blocks without branches, and only a block that differs is searched.
 std::size_t HardSphereSolver::first_changed() const {
   constexpr std::size_t kBlock = 64;
   const std::size_t n = p_.size();
-  auto differs = [&](std::size_t i) {
+  auto bits = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) ^ std::bit_cast<std::uint64_t>(b);
+  };
+  auto difference = [&](std::size_t i) {  // 0 if particle i is as the solver has it
     const Vec3 x = p_.position[i], v = p_.velocity[i];
     const Flight& f = f_[i];
     const Body& b = body_[i];
-    return (x.x != f.x.x) | (x.y != f.x.y) | (x.z != f.x.z) | (v.x != f.v.x) | (v.y != f.v.y) |
-           (v.z != f.v.z) | (p_.radius[i] != f.r) | (p_.inv_mass[i] != b.inv_mass) |
-           (p_.inv_inertia[i] != b.inv_inertia) | (p_.species[i] != b.species);
+    return bits(x.x, f.x.x) | bits(x.y, f.x.y) | bits(x.z, f.x.z) | bits(v.x, f.v.x) |
+           bits(v.y, f.v.y) | bits(v.z, f.v.z) | bits(p_.radius[i], f.r) |
+           bits(p_.inv_mass[i], b.inv_mass) | bits(p_.inv_inertia[i], b.inv_inertia) |
+           static_cast<std::uint64_t>(p_.species[i] ^ b.species);
   };
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t end = std::min(n, start + kBlock);
-    bool any = false;
-    for (std::size_t i = start; i < end; ++i) any |= differs(i);
+    std::uint64_t any = 0;
+    for (std::size_t i = start; i < end; ++i) any |= difference(i);
     if (any)
       for (std::size_t i = start; i < end; ++i)
-        if (differs(i)) return i;
+        if (difference(i)) return i;
   }
   return n;
 }
