@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sfb/dpm/soft_sphere.hpp"
+#include "state_checksum.hpp"
 
 using namespace sfb::dpm;
 
@@ -76,19 +77,6 @@ double zmax(const ParticleState& p) {
   return z;
 }
 
-// A hash of the positions' bits: equal hashes mean bit-identical states (thread counts,
-// instruction sets).
-std::uint64_t checksum(const ParticleState& p) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const Vec3& x : p.position)
-    for (double c : {x.x, x.y, x.z}) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &c, sizeof bits);
-      h = (h ^ bits) * 1099511628211ull;
-    }
-  return h;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -136,6 +124,6 @@ int main(int argc, char** argv) {
         threads, skin, steps, wall, cpu, p.size() * steps / wall, zmax(p), solver.contacts(),
         static_cast<double>(solver.neighbors().pairs()) / static_cast<double>(p.size()),
         static_cast<unsigned long long>(solver.counters().rebuilds), solver.bytes_per_particle(),
-        static_cast<unsigned long long>(checksum(p)));
+        static_cast<unsigned long long>(sfb::bench::checksum(p)));
   }
 }

@@ -20,6 +20,7 @@
 #include "../tests/dpm/hard/gas_rig.hpp"
 #include "sfb/dpm/hard_sphere.hpp"
 #include "sfb/dpm/soft_sphere.hpp"
+#include "state_checksum.hpp"
 
 using namespace sfb::dpm;
 using namespace sfb::dpm::test;
@@ -60,7 +61,8 @@ struct HardRun {
   double cpu = 0, wall = 0, sim = 0;
   HardSphereCounters c;
   double skin = 0;
-  std::size_t bytes = 0;  // per particle
+  std::size_t bytes = 0;       // per particle
+  std::uint64_t checksum = 0;  // of the final positions
 };
 
 HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collisions,
@@ -87,6 +89,7 @@ HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collis
   r.c.elastic_collisions -= c0.elastic_collisions;
   r.skin = solver.skin();
   r.bytes = solver.bytes_per_particle();
+  r.checksum = sfb::bench::checksum(g.p);
   return r;
 }
 
@@ -97,11 +100,11 @@ void print_hard(const char* what, double phi, const HardRun& r) {
       "%-8s phi %.2f: %.3g collisions in %.3g s simulated, cpu %.2f s (wall %.2f s): "
       "%.3g collisions/s cpu (%.3g wall), %.3g events/s cpu; %.3g wall collisions, "
       "%.3g neighbourhood moves, %.1f predictions per collision, skin %.3g d, %zu bytes per "
-      "particle; %.3g cpu s per simulated s\n",
+      "particle; %.3g cpu s per simulated s; state %016llx\n",
       what, phi, coll, r.sim, r.cpu, r.wall, coll / r.cpu, coll / r.wall, events / r.cpu,
       static_cast<double>(r.c.wall_collisions), static_cast<double>(r.c.neighborhood_moves),
       static_cast<double>(r.c.predictions) / coll, r.skin / (2 * kGasRadius), r.bytes,
-      r.cpu / r.sim);
+      r.cpu / r.sim, static_cast<unsigned long long>(r.checksum));
 }
 
 void throughput(std::uint64_t collisions) {
