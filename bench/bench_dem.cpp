@@ -114,7 +114,11 @@ int main(int argc, char** argv) {
     solver.step();  // first list build outside the timing, as LAMMPS's setup
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    for (long i = 0; i < steps; ++i) solver.step();
+    // In flow steps of 1e-4 s (20 sub-steps), as dpm-run advances the particles.
+    constexpr long kPerFlowStep = 20;
+    for (long i = 0; i < steps / kPerFlowStep; ++i)
+      solver.advance(kPerFlowStep * solver.time_step());
+    for (long i = 0; i < steps % kPerFlowStep; ++i) solver.step();
     const double wall = seconds_since(t0);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     std::printf(

@@ -112,10 +112,11 @@ void SoftSphereSolver::set_gravity_forces() {
   forces_valid_ = false;
 }
 
-// First half of a velocity-Verlet step: half kick and drift of every particle; returns the
-// largest squared displacement since the last neighbour-list build and flags particles
-// that left the box.
-double SoftSphereSolver::kick_and_drift(double dt) {
+// First half of a velocity-Verlet step: half kick and drift of every particle, after the
+// previous sub-step's closing half kick if that was left to this pass (closing_kick =
+// dt_prev / 2, else 0); returns the largest squared displacement since the last
+// neighbour-list build and flags particles that left the box.
+double SoftSphereSolver::kick_and_drift(double dt, double closing_kick) {
   const std::size_t n = p_.size();
   const Vec3* built = neighbors_.built_positions();
   const bool have_built = neighbors_.built_for(n);
@@ -124,6 +125,10 @@ double SoftSphereSolver::kick_and_drift(double dt) {
 #pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(+ : outside) \
     if (n >= kParallelThreshold)
   for (std::size_t i = 0; i < n; ++i) {
+    if (closing_kick != 0) {  // the same two additions as in two passes: the same bits
+      p_.velocity[i] += (closing_kick * p_.inv_mass[i]) * p_.force[i];
+      p_.omega[i] += (closing_kick * p_.inv_inertia[i]) * p_.torque[i];
+    }
     p_.velocity[i] += (0.5 * dt * p_.inv_mass[i]) * p_.force[i];
     p_.omega[i] += (0.5 * dt * p_.inv_inertia[i]) * p_.torque[i];
     p_.position[i] += dt * p_.velocity[i];
@@ -293,10 +298,12 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       }
     }
 
+    if (half_kick != 0) {
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.velocity[i] += (half_kick * p_.inv_mass[i]) * force[i];
-      p_.omega[i] += (half_kick * p_.inv_inertia[i]) * torque[i];
+      for (std::size_t i = 0; i < n; ++i) {
+        p_.velocity[i] += (half_kick * p_.inv_mass[i]) * force[i];
+        p_.omega[i] += (half_kick * p_.inv_inertia[i]) * torque[i];
+      }
     }
   }
 
@@ -348,17 +355,27 @@ void SoftSphereSolver::restore(Snapshot s) {
 }
 
 void SoftSphereSolver::step() {
+  sub_step(true);
+}
+
+// A velocity-Verlet sub-step. Without `close` its closing half kick is left to the opening
+// pass of the next sub-step (kick_and_drift), which saves a pass over all particles and a
+// thread barrier per sub-step; advance() closes only its last one.
+void SoftSphereSolver::sub_step(bool close) {
   const bool pairs = settings_.pair_contacts;
+  double closing_kick = pending_kick_;
   if (!forces_valid_) {
     if (pairs && !neighbors_.built_for(p_.size())) rebuild_neighbors();
     forces_and_kick(0.0, 0.0);
     forces_valid_ = true;
+    closing_kick = 0;
   }
-  const double max_d2 = kick_and_drift(dt_);
+  const double max_d2 = kick_and_drift(dt_, closing_kick);
   // Two spheres that each moved d closer and grew by g still touch no unlisted partner while
   // 2 (d + g) <= skin.
   if (pairs && std::sqrt(max_d2) + growth_ > 0.5 * neighbors_.skin()) rebuild_neighbors();
-  forces_and_kick(dt_, 0.5 * dt_);
+  forces_and_kick(dt_, close ? 0.5 * dt_ : 0.0);
+  pending_kick_ = close ? 0.0 : 0.5 * dt_;
   ++counters_.steps;
   counters_.rebuilds = neighbors_.rebuilds();
 }
@@ -372,7 +389,8 @@ void SoftSphereSolver::advance(double duration) {
   if (radius_at_build_.size() == p_.size())
     for (std::size_t i = 0; i < p_.size(); ++i)
       growth_ = std::max(growth_, p_.radius[i] - radius_at_build_[i]);
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  pending_kick_ = 0;  // left over only by a sub-step stopped with an error
+  for (std::int64_t s = 0; s < steps; ++s) sub_step(s + 1 == steps);
   dt_ = saved;
 }
 

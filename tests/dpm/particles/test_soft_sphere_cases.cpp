@@ -86,7 +86,7 @@ TEST(SoftSphere, OneAndTwoThreadsGiveIdenticalResults) {
     ParticleState p = gas(17, 3.0e-3, 0.3, 5);  // 4913 spheres: above the parallel threshold
     SoftSphereSettings s;
     SoftSphereSolver solver(p, closed_box({0.051, 0.051, 0.1}), table, {0}, s);
-    for (int i = 0; i < 1500; ++i) solver.step();
+    for (int i = 0; i < 75; ++i) solver.advance(20 * solver.time_step());
     EXPECT_GT(solver.counters().rebuilds, 2u);
     return p;
   };
@@ -99,6 +99,33 @@ TEST(SoftSphere, OneAndTwoThreadsGiveIdenticalResults) {
     ASSERT_EQ(one.position[i].z, two.position[i].z) << i;
     ASSERT_EQ(one.velocity[i].y, two.velocity[i].y) << i;
     ASSERT_EQ(one.omega[i].x, two.omega[i].x) << i;
+  }
+}
+
+// advance() leaves each sub-step's closing half kick to the opening pass of the next one (a
+// pass over all particles fewer); the result is bit for bit that of closing every sub-step.
+TEST(SoftSphere, AdvanceGivesTheBitsOfClosedSubSteps) {
+  ContactTable table({"glass"}, {0.9, 0.1, 0.33}, 1e4);
+  ParticleState deferred = gas(8, 3.0e-3, 0.3, 7), closed = deferred;
+  const BoxWalls box = closed_box({0.024, 0.024, 0.03});
+  SoftSphereSettings s;
+  SoftSphereSolver a(deferred, box, table, {0}, s), b(closed, box, table, {0}, s);
+  constexpr int kSubSteps = 20;
+  const double dt = a.time_step();
+  ASSERT_EQ(kSubSteps * dt / kSubSteps, dt);  // advance() then takes exactly dt per sub-step
+  for (int flow = 0; flow < 60; ++flow) {
+    a.advance(kSubSteps * dt);
+    for (int k = 0; k < kSubSteps; ++k) b.step();
+  }
+  EXPECT_GT(a.counters().rebuilds, 1u);
+  EXPECT_GT(a.contacts(), 0);
+  for (std::size_t i = 0; i < deferred.size(); ++i) {
+    ASSERT_EQ(deferred.id[i], closed.id[i]);
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(deferred.position[i][c], closed.position[i][c]) << i;
+      ASSERT_EQ(deferred.velocity[i][c], closed.velocity[i][c]) << i;
+      ASSERT_EQ(deferred.omega[i][c], closed.omega[i][c]) << i;
+    }
   }
 }
 

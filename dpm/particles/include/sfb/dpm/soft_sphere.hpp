@@ -70,7 +70,8 @@ class SoftSphereSolver final : public ParticleCollisions {
   void restore(Snapshot s);
 
  private:
-  double kick_and_drift(double dt);
+  void sub_step(bool close);
+  double kick_and_drift(double dt, double closing_kick);
   void forces_and_kick(double dt, double half_kick);
   void rebuild_neighbors();
   [[noreturn]] void report_outside() const;
@@ -94,6 +95,7 @@ class SoftSphereSolver final : public ParticleCollisions {
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   bool forces_valid_ = false;
+  double pending_kick_ = 0;  // s, a half kick left to the next sub-step (0 between flow steps)
   // Per slab, filled by the force loop: the worst overlap seen and the contacts counted.
   struct WorstOverlap {
     double fraction = 0;
