@@ -279,7 +279,9 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
             const std::int32_t j = neighbor[k];
             const double reach = ri + r[j];
             const bool touches = norm2(x[j] - xi) < reach * reach;
-            if (touching[k] && !touches) nl.history(static_cast<std::size_t>(k)) = {};
+            // A contact that ended forgets its history. One rare branch: `touching && !touches`
+            // would branch on `touching` first, which goes either way.
+            if (touching[k] > touches) nl.history(static_cast<std::size_t>(k)) = {};
             touching[k] = touches;
             hits[static_cast<std::size_t>(m)] = k;
             m += touches;
