@@ -129,10 +129,15 @@ void NeighborList::carry_history(const std::vector<std::int32_t>& order) {
 }
 
 void NeighborList::derive_from_list() {
-  longest_row_ = 0;
+  owner_.resize(neighbor_.size());
   for (std::size_t i = 0; i + 1 < row_start_.size(); ++i)
-    longest_row_ =
-        std::max(longest_row_, static_cast<std::size_t>(row_start_[i + 1] - row_start_[i]));
+    std::fill(owner_.begin() + row_start_[i], owner_.begin() + row_start_[i + 1],
+              static_cast<std::int32_t>(i));
+  most_slab_pairs_ = 0;
+  for (std::size_t s = 0; s + 1 < slab_start_.size(); ++s)
+    most_slab_pairs_ = std::max(
+        most_slab_pairs_,
+        static_cast<std::size_t>(row_start_[slab_start_[s + 1]] - row_start_[slab_start_[s]]));
   touching_.resize(history_.size());
   for (std::size_t k = 0; k < history_.size(); ++k) touching_[k] = norm2(history_[k].normal) > 0;
 }
@@ -173,7 +178,8 @@ std::size_t NeighborList::bytes() const {
          sqrt_m_ab_.capacity() * 8 + history_.capacity() * sizeof(ContactHistory) +
          built_at_.capacity() * sizeof(Vec3) + cell_start_.capacity() * 4 +
          old_row_start_.capacity() * 4 + old_neighbor_.capacity() * 4 +
-         old_history_.capacity() * sizeof(ContactHistory) + touching_.capacity();
+         old_history_.capacity() * sizeof(ContactHistory) + touching_.capacity() +
+         owner_.capacity() * 4;
 }
 
 }  // namespace sfb::dpm

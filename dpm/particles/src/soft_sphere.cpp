@@ -188,6 +188,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   Vec3* rw = r_omega_.data();
   const SpringDashpot* springs = &table_.spring(0);
   const std::int32_t* neighbor = nl.neighbors();
+  const std::int32_t* owner = nl.owners();
   std::uint8_t* touching = nl.touching();
   ContactHistory* wall_history = wall_history_.data();
   const double max_frac = settings_.max_overlap_fraction;
@@ -240,7 +241,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       b.sqrt_m_ab[c] = sqrt_m_ab;
       b.pair_class[c] = pair_class;
     };
-    std::vector<std::int32_t> hits(nl.longest_row());
+    std::vector<std::int32_t> hits(nl.most_pairs_in_a_slab());
 
     for (std::size_t parity = 0; parity < 2; ++parity) {
 #pragma omp for schedule(dynamic, 1)
@@ -272,13 +273,17 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
             d[axis] = wi % 2 ? hi[axis] : -lo[axis];
             add(i, -1 - wi, d, ri, v[i], rw[i], hist + wi, std::sqrt(p_.mass[ui]), wall_class[wi]);
           }
-          if (!pairs) continue;
-          // Which listed partners touch, without branches to mispredict.
+        }
+        if (pairs) {
+          // The slab's pairs in one flat loop (a loop per row mispredicts its end once a
+          // row): which touch, without branches, then those into the batch.
+          const std::int32_t k0 = nl.row_start(static_cast<std::size_t>(range_start(s)));
+          const std::int32_t k1 = nl.row_start(static_cast<std::size_t>(range_start(s + 1)));
           int m = 0;
-          for (auto k = nl.row_start(ui); k < nl.row_start(ui + 1); ++k) {
-            const std::int32_t j = neighbor[k];
-            const double reach = ri + r[j];
-            const bool touches = norm2(x[j] - xi) < reach * reach;
+          for (auto k = k0; k < k1; ++k) {
+            const std::int32_t i = owner[k], j = neighbor[k];
+            const double reach = r[i] + r[j];
+            const bool touches = norm2(x[j] - x[i]) < reach * reach;
             // A contact that ended forgets its history. One rare branch: `touching && !touches`
             // would branch on `touching` first, which goes either way.
             if (touching[k] > touches) nl.history(static_cast<std::size_t>(k)) = {};
@@ -289,8 +294,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
           contacts += m;
           for (int h = 0; h < m; ++h) {
             const auto k = static_cast<std::size_t>(hits[static_cast<std::size_t>(h)]);
-            const std::int32_t j = neighbor[k];
-            add(i, j, x[j] - xi, ri + r[j], v[i] - v[j], rw[i] + rw[j], &nl.history(k),
+            const std::int32_t i = owner[k], j = neighbor[k];
+            add(i, j, x[j] - x[i], r[i] + r[j], v[i] - v[j], rw[i] + rw[j], &nl.history(k),
                 nl.sqrt_m_ab(k), nl.pair_class(k));
           }
         }

@@ -38,7 +38,9 @@ class NeighborList {
   std::int32_t row_start(std::size_t i) const { return row_start_[i]; }
   std::int32_t neighbor(std::size_t k) const { return neighbor_[k]; }
   const std::int32_t* neighbors() const { return neighbor_.data(); }
-  std::size_t longest_row() const { return longest_row_; }
+  // The particle whose row holds pair k, so that a slab's pairs go in one flat loop.
+  const std::int32_t* owners() const { return owner_.data(); }
+  std::size_t most_pairs_in_a_slab() const { return most_slab_pairs_; }
   std::int32_t pair_class(std::size_t k) const { return class_[k]; }
   double sqrt_m_ab(std::size_t k) const { return sqrt_m_ab_[k]; }
   ContactHistory& history(std::size_t k) { return history_[k]; }
@@ -65,7 +67,8 @@ class NeighborList {
   void sort_by_cell(ParticleState& p, const BoxWalls& box, std::vector<ContactHistory>& walls,
                     std::vector<std::int32_t>& order);
   void carry_history(const std::vector<std::int32_t>& order);
-  // The longest row and the touching flags (from the histories), after a rebuild or a restore.
+  // The pairs' owners, the most pairs in a slab and the touching flags (from the histories),
+  // after a rebuild or a restore.
   void derive_from_list();
 
   double skin_;
@@ -75,10 +78,11 @@ class NeighborList {
   std::vector<std::int32_t> cell_start_;  // CSR over cells, after sorting
   std::vector<std::int32_t> slab_start_;
   std::vector<std::int32_t> row_start_, neighbor_, class_;  // CSR over particles
+  std::vector<std::int32_t> owner_;                         // the row of each pair
   std::vector<double> sqrt_m_ab_;
   std::vector<ContactHistory> history_;
   std::vector<std::uint8_t> touching_;
-  std::size_t longest_row_ = 0;
+  std::size_t most_slab_pairs_ = 0;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   // The previous list, in the previous slot numbering, for carrying histories over.
   std::vector<std::int32_t> old_row_start_, old_neighbor_;
