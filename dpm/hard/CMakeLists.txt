@@ -12,6 +12,6 @@ target_link_libraries(sfb_dpm_hard PUBLIC sfb::dpm_particles)
 target_compile_options(sfb_dpm_hard PRIVATE -fno-math-errno)  # sqrt without the errno branch
 # The pair collision times are built for several instruction sets (hard_flight.hpp); without
 # contraction into fused multiply-adds each gives the same bits; without trapping math the
-# selects may compute both sides. Its 4-lane vectors are passed only between inlined helpers, so
-# the ABI note on passing them (-Wpsabi) does not apply.
+# selects may compute both sides. Its 4-lane vectors (lanes4.hpp) pass only between inlined
+# helpers, so the ABI note on passing them (-Wpsabi) does not apply.
 set_source_files_properties(src/earliest_partner_collision.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")

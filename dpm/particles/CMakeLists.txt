@@ -6,6 +6,7 @@ add_library(sfb_dpm_particles
   src/neighbor_list.cpp
   src/soft_sphere.cpp
   src/contact_batch.cpp
+  src/touching_pairs.cpp
 )
 add_library(sfb::dpm_particles ALIAS sfb_dpm_particles)
 target_include_directories(sfb_dpm_particles PUBLIC include)
@@ -18,3 +19,6 @@ target_compile_options(sfb_dpm_particles PRIVATE -fno-math-errno)  # sqrt withou
 # contraction into fused multiply-adds each gives the same bits; without trapping math the
 # selects of soft_contact.hpp may compute both sides.
 set_source_files_properties(src/contact_batch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
+# The touching-pairs test, likewise; its 4-lane vectors (lanes4.hpp) pass only between inlined
+# helpers, so the ABI note on passing them (-Wpsabi) does not apply.
+set_source_files_properties(src/touching_pairs.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")

@@ -1,36 +1,14 @@
 #include <cmath>
-#include <cstring>
 
 #include "sfb/dpm/hard_flight.hpp"
+#include "sfb/dpm/lanes4.hpp"
 
 namespace sfb::dpm {
-namespace {
-
-// Four partners at a time in GCC's generic vectors: AVX lanes where the machine has them, SSE2
-// pairs otherwise, the same arithmetic either way.
-typedef double v4d __attribute__((vector_size(32)));
-typedef long long v4l __attribute__((vector_size(32)));
-
-[[gnu::always_inline]] inline v4d load4(const double* p) {
-  v4d v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-// Rows (a0 a1 a2 a3) of four spheres in, columns (field k of all four) out.
-[[gnu::always_inline]] inline void transpose(v4d p0, v4d p1, v4d p2, v4d p3, v4d& c0, v4d& c1,
-                                             v4d& c2, v4d& c3) {
-  const v4d t0 = __builtin_shuffle(p0, p1, v4l{0, 4, 2, 6});
-  const v4d t1 = __builtin_shuffle(p0, p1, v4l{1, 5, 3, 7});
-  const v4d t2 = __builtin_shuffle(p2, p3, v4l{0, 4, 2, 6});
-  const v4d t3 = __builtin_shuffle(p2, p3, v4l{1, 5, 3, 7});
-  c0 = __builtin_shuffle(t0, t2, v4l{0, 1, 4, 5});
-  c1 = __builtin_shuffle(t1, t3, v4l{0, 1, 4, 5});
-  c2 = __builtin_shuffle(t0, t2, v4l{2, 3, 6, 7});
-  c3 = __builtin_shuffle(t1, t3, v4l{2, 3, 6, 7});
-}
-
-}  // namespace
+using lanes4::broadcast;
+using lanes4::load;
+using lanes4::transpose;
+using lanes4::v4d;
+using lanes4::v4l;
 
 // Eq. 3.55 with r = x_a - x_b and v = v_a - v_b now, b = r.v and c = r^2 - sigma^2. A pair can
 // meet before `best` only if approaching (b < 0) and |r + v best|^2 <= sigma^2, so
@@ -42,14 +20,14 @@ earliest_partner_collision(const Flight& a, std::int32_t self, const Flight* f,
                            const std::int32_t* partners, std::int32_t count, double now,
                            double before) {
   PartnerCollision best{-1, before};
-  const v4d ax = a.x.x - v4d{}, ay = a.x.y - v4d{}, az = a.x.z - v4d{};
-  const v4d avx = a.v.x - v4d{}, avy = a.v.y - v4d{}, avz = a.v.z - v4d{};
+  const v4d ax = broadcast(a.x.x), ay = broadcast(a.x.y), az = broadcast(a.x.z);
+  const v4d avx = broadcast(a.v.x), avy = broadcast(a.v.y), avz = broadcast(a.v.z);
   auto group = [&](const std::int32_t* j) __attribute__((always_inline)) {
     v4d x, y, z, t, vx, vy, vz, r;
-    transpose(load4(&f[j[0]].x.x), load4(&f[j[1]].x.x), load4(&f[j[2]].x.x), load4(&f[j[3]].x.x), x,
-              y, z, t);
-    transpose(load4(&f[j[0]].v.x), load4(&f[j[1]].v.x), load4(&f[j[2]].v.x), load4(&f[j[3]].v.x),
-              vx, vy, vz, r);
+    transpose(load(&f[j[0]].x.x), load(&f[j[1]].x.x), load(&f[j[2]].x.x), load(&f[j[3]].x.x), x, y,
+              z, t);
+    transpose(load(&f[j[0]].v.x), load(&f[j[1]].v.x), load(&f[j[2]].v.x), load(&f[j[3]].v.x), vx,
+              vy, vz, r);
     const v4d dt = now - t;  // the partners' positions now: their lazy moves (3.5.1)
     const v4d rx = ax - (x + dt * vx), ry = ay - (y + dt * vy), rz = az - (z + dt * vz);
     const v4d ux = avx - vx, uy = avy - vy, uz = avz - vz;
@@ -57,8 +35,7 @@ earliest_partner_collision(const Flight& a, std::int32_t self, const Flight* f,
     const v4d sigma = a.r + r;
     const v4d c = rx * rx + ry * ry + rz * rz - sigma * sigma;
     const v4l may_meet = (c + 2 * b * best.s <= 0) & (b < 0);
-    const v4l half = may_meet | __builtin_shuffle(may_meet, v4l{2, 3, 0, 1});
-    if (!(half[0] | half[1])) return;
+    if (!lanes4::any(may_meet)) return;
     for (int l = 0; l < 4; ++l) {
       if (!may_meet[l]) continue;
       double s = 0;  // touching or overlapping while approaching: now

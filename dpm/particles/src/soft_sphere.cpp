@@ -1,4 +1,5 @@
 #include "sfb/dpm/soft_sphere.hpp"
+#include "sfb/dpm/touching_pairs.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -186,6 +187,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   const double* r = p_.radius.data();
   r_omega_.resize(n);
   Vec3* rw = r_omega_.data();
+  spheres_.resize(n);
+  SphereRecord* spheres = spheres_.data();
   const SpringDashpot* springs = &table_.spring(0);
   const std::int32_t* neighbor = nl.neighbors();
   const std::int32_t* owner = nl.owners();
@@ -201,6 +204,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       rw[i] = r[i] * w[i];  // r omega, used by every contact of i (3.30)
+      spheres[i] = {x[i].x, x[i].y, x[i].z, r[i]};
       force[i] = p_.external_force[i];
       torque[i] = {};
     }
@@ -241,7 +245,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       b.sqrt_m_ab[c] = sqrt_m_ab;
       b.pair_class[c] = pair_class;
     };
-    std::vector<std::int32_t> hits(nl.most_pairs_in_a_slab());
+    std::vector<std::int32_t> hits(nl.most_pairs_in_a_slab()), ended(hits.size());
 
     for (std::size_t parity = 0; parity < 2; ++parity) {
 #pragma omp for schedule(dynamic, 1)
@@ -276,21 +280,16 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
         }
         if (pairs) {
           // The slab's pairs in one flat loop (a loop per row mispredicts its end once a
-          // row): which touch, without branches, then those into the batch.
+          // row): which touch (touching_pairs.hpp), then those into the batch.
           const std::int32_t k0 = nl.row_start(static_cast<std::size_t>(range_start(s)));
           const std::int32_t k1 = nl.row_start(static_cast<std::size_t>(range_start(s + 1)));
-          int m = 0;
-          for (auto k = k0; k < k1; ++k) {
-            const std::int32_t i = owner[k], j = neighbor[k];
-            const double reach = r[i] + r[j];
-            const bool touches = norm2(x[j] - x[i]) < reach * reach;
-            // A contact that ended forgets its history. One rare branch: `touching && !touches`
-            // would branch on `touching` first, which goes either way.
-            if (touching[k] > touches) nl.history(static_cast<std::size_t>(k)) = {};
-            touching[k] = touches;
-            hits[static_cast<std::size_t>(m)] = k;
-            m += touches;
-          }
+          if (hits.size() < static_cast<std::size_t>(k1 - k0))
+            hits.resize(k1 - k0), ended.resize(k1 - k0);
+          std::int32_t n_ended = 0;
+          const std::int32_t m = find_touching_pairs(spheres, owner, neighbor, k0, k1, touching,
+                                                     hits.data(), ended.data(), &n_ended);
+          for (std::int32_t e = 0; e < n_ended; ++e)  // a contact that ended forgets its history
+            nl.history(static_cast<std::size_t>(ended[static_cast<std::size_t>(e)])) = {};
           contacts += m;
           for (int h = 0; h < m; ++h) {
             const auto k = static_cast<std::size_t>(hits[static_cast<std::size_t>(h)]);

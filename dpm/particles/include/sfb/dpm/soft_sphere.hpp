@@ -12,6 +12,7 @@
 #include "sfb/dpm/contact_table.hpp"
 #include "sfb/dpm/neighbor_list.hpp"
 #include "sfb/dpm/particle_state.hpp"
+#include "sfb/dpm/touching_pairs.hpp"
 
 namespace sfb::dpm {
 
@@ -92,6 +93,7 @@ class SoftSphereSolver final : public ParticleCollisions {
   std::vector<std::uint8_t> wall_touching_;       // bit w set: the history of wall w is live
   std::vector<std::int32_t> species_wall_class_;  // [6 * species + wall]: contact class or -1
   std::vector<Vec3> r_omega_;                     // r omega per particle, this sub-step
+  std::vector<SphereRecord> spheres_;             // centre and radius per particle, likewise
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   bool forces_valid_ = false;

@@ -1,0 +1,42 @@
+#pragma once
+// Four doubles in GCC's generic vectors: AVX lanes where the function is built for AVX, SSE2
+// pairs otherwise, the same IEEE arithmetic either way. For kernels that load records of four
+// doubles by index (a gather) and work on one field of four records at a time. Pass these only
+// between inlined functions: their ABI differs between instruction sets (-Wno-psabi).
+#include <cstring>
+
+namespace sfb::dpm::lanes4 {
+
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline v4d load(const double* p) {
+  v4d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+[[gnu::always_inline]] inline v4d broadcast(double a) {
+  return a - v4d{};
+}
+
+// Rows (a0 a1 a2 a3) of four records in, columns (field k of all four) out.
+[[gnu::always_inline]] inline void transpose(v4d p0, v4d p1, v4d p2, v4d p3, v4d& c0, v4d& c1,
+                                             v4d& c2, v4d& c3) {
+  const v4d t0 = __builtin_shuffle(p0, p1, v4l{0, 4, 2, 6});
+  const v4d t1 = __builtin_shuffle(p0, p1, v4l{1, 5, 3, 7});
+  const v4d t2 = __builtin_shuffle(p2, p3, v4l{0, 4, 2, 6});
+  const v4d t3 = __builtin_shuffle(p2, p3, v4l{1, 5, 3, 7});
+  c0 = __builtin_shuffle(t0, t2, v4l{0, 1, 4, 5});
+  c1 = __builtin_shuffle(t1, t3, v4l{0, 1, 4, 5});
+  c2 = __builtin_shuffle(t0, t2, v4l{2, 3, 6, 7});
+  c3 = __builtin_shuffle(t1, t3, v4l{2, 3, 6, 7});
+}
+
+// Whether any lane of a comparison's result is set.
+[[gnu::always_inline]] inline bool any(v4l m) {
+  const v4l half = m | __builtin_shuffle(m, v4l{2, 3, 0, 1});
+  return (half[0] | half[1]) != 0;
+}
+
+}  // namespace sfb::dpm::lanes4
