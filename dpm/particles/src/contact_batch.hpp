@@ -4,6 +4,7 @@
 // DEM step, and one contact as scalar code is ~300 instructions.
 #include <cstdint>
 
+#include "sfb/dpm/particle_records.hpp"
 #include "sfb/dpm/soft_contact.hpp"
 
 namespace sfb::dpm {
@@ -33,5 +34,22 @@ struct ContactBatch {
 // several instruction sets and picked at run time; with contraction off, each gives the same
 // bits.
 void evaluate_contacts(ContactBatch& batch, const SpringDashpot* springs, double dt);
+
+// Where a neighbour list's pairs find their data, for gather_pairs.
+struct PairSources {
+  const SphereRecord* spheres;
+  const MotionRecord* motion;
+  const std::int32_t* owner;  // pair k is (owner[k], neighbor[k])
+  const std::int32_t* neighbor;
+  ContactHistory* history;
+  const double* sqrt_m_ab;
+  const std::int32_t* pair_class;
+};
+
+// Appends the listed pairs pairs[0 .. count) to the batch at b.size, four at a time (the
+// records of four pairs transposed into lanes); the batch needs room for count rounded up to
+// four. The same values as filling it one pair at a time.
+void gather_pairs(ContactBatch& batch, const std::int32_t* pairs, int count,
+                  const PairSources& sources);
 
 }  // namespace sfb::dpm

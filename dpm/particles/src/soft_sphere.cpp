@@ -185,10 +185,10 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   const Vec3* v = p_.velocity.data();
   const Vec3* w = p_.omega.data();
   const double* r = p_.radius.data();
-  r_omega_.resize(n);
-  Vec3* rw = r_omega_.data();
   spheres_.resize(n);
+  motion_.resize(n);
   SphereRecord* spheres = spheres_.data();
+  MotionRecord* motion = motion_.data();
   const SpringDashpot* springs = &table_.spring(0);
   const std::int32_t* neighbor = nl.neighbors();
   const std::int32_t* owner = nl.owners();
@@ -203,7 +203,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      rw[i] = r[i] * w[i];  // r omega, used by every contact of i (3.30)
+      const Vec3 rw = r[i] * w[i];  // r omega, used by every contact of i (3.30)
+      motion[i] = {v[i].x, v[i].y, v[i].z, 0, rw.x, rw.y, rw.z, 0};
       spheres[i] = {x[i].x, x[i].y, x[i].z, r[i]};
       force[i] = p_.external_force[i];
       torque[i] = {};
@@ -246,6 +247,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       b.pair_class[c] = pair_class;
     };
     std::vector<std::int32_t> hits(nl.most_pairs_in_a_slab()), ended(hits.size());
+    const PairSources sources{spheres,         motion,           owner, neighbor, nl.histories(),
+                              nl.sqrt_m_abs(), nl.pair_classes()};
 
     for (std::size_t parity = 0; parity < 2; ++parity) {
 #pragma omp for schedule(dynamic, 1)
@@ -275,7 +278,9 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
             const int wi = std::countr_zero(t), axis = wi / 2;
             Vec3 d{};  // from the centre to the wall (3.29)
             d[axis] = wi % 2 ? hi[axis] : -lo[axis];
-            add(i, -1 - wi, d, ri, v[i], rw[i], hist + wi, std::sqrt(p_.mass[ui]), wall_class[wi]);
+            const MotionRecord& mi = motion[ui];
+            add(i, -1 - wi, d, ri, v[i], {mi.wx, mi.wy, mi.wz}, hist + wi, std::sqrt(p_.mass[ui]),
+                wall_class[wi]);
           }
         }
         if (pairs) {
@@ -291,11 +296,12 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
           for (std::int32_t e = 0; e < n_ended; ++e)  // a contact that ended forgets its history
             nl.history(static_cast<std::size_t>(ended[static_cast<std::size_t>(e)])) = {};
           contacts += m;
-          for (int h = 0; h < m; ++h) {
-            const auto k = static_cast<std::size_t>(hits[static_cast<std::size_t>(h)]);
-            const std::int32_t i = owner[k], j = neighbor[k];
-            add(i, j, x[j] - x[i], r[i] + r[j], v[i] - v[j], rw[i] + rw[j], &nl.history(k),
-                nl.sqrt_m_ab(k), nl.pair_class(k));
+          for (int h = 0; h < m;) {  // into the batch, four at a time
+            if (ContactBatch::kCapacity - b.size < 4) flush();
+            const int room = (ContactBatch::kCapacity - b.size) / 4 * 4;
+            const int take = std::min(m - h, room);
+            gather_pairs(b, hits.data() + h, take, sources);
+            h += take;
           }
         }
         flush();
@@ -441,8 +447,8 @@ int SoftSphereSolver::contacts() const {
 
 std::size_t SoftSphereSolver::bytes_per_particle() const {
   if (p_.size() == 0) return 0;
-  return ParticleState::bytes_per_particle() + 6 * sizeof(ContactHistory) +
-         neighbors_.bytes() / p_.size();
+  return ParticleState::bytes_per_particle() + 6 * sizeof(ContactHistory) + sizeof(SphereRecord) +
+         sizeof(MotionRecord) + neighbors_.bytes() / p_.size();
 }
 
 }  // namespace sfb::dpm

@@ -16,6 +16,10 @@ typedef long long v4l __attribute__((vector_size(32)));
   return v;
 }
 
+[[gnu::always_inline]] inline void store(double* p, v4d v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
 [[gnu::always_inline]] inline v4d broadcast(double a) {
   return a - v4d{};
 }

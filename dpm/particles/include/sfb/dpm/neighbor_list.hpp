@@ -44,6 +44,10 @@ class NeighborList {
   std::int32_t pair_class(std::size_t k) const { return class_[k]; }
   double sqrt_m_ab(std::size_t k) const { return sqrt_m_ab_[k]; }
   ContactHistory& history(std::size_t k) { return history_[k]; }
+  // The same per pair, as arrays indexed by k.
+  const std::int32_t* pair_classes() const { return class_.data(); }
+  const double* sqrt_m_abs() const { return sqrt_m_ab_.data(); }
+  ContactHistory* histories() { return history_.data(); }
   const ContactHistory& history_at(std::size_t k) const { return history_[k]; }
   // 1 where pair k touched at the last force evaluation. A history is non-zero only while its
   // flag is set, so the force loop reads the 48-byte history of touching pairs only.

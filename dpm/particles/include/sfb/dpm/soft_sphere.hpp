@@ -92,8 +92,9 @@ class SoftSphereSolver final : public ParticleCollisions {
   std::vector<ContactHistory> wall_history_;      // 6 per particle
   std::vector<std::uint8_t> wall_touching_;       // bit w set: the history of wall w is live
   std::vector<std::int32_t> species_wall_class_;  // [6 * species + wall]: contact class or -1
-  std::vector<Vec3> r_omega_;                     // r omega per particle, this sub-step
-  std::vector<SphereRecord> spheres_;             // centre and radius per particle, likewise
+  // Per particle, this sub-step: centre and radius; velocity and r omega (particle_records.hpp).
+  std::vector<SphereRecord> spheres_;
+  std::vector<MotionRecord> motion_;
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   bool forces_valid_ = false;

@@ -2,12 +2,9 @@
 // Which listed pairs touch, four pairs at a time: the first half of the soft-sphere force loop.
 #include <cstdint>
 
-namespace sfb::dpm {
+#include "sfb/dpm/particle_records.hpp"
 
-// A sphere's centre and radius in one aligned 32-byte record: one load per sphere.
-struct alignas(32) SphereRecord {
-  double x, y, z, r;
-};
+namespace sfb::dpm {
 
 // For the pairs k in [k0, k1) of spheres owner[k] and neighbor[k]: touching[k] = 1 if
 // |x_j - x_i| < r_i + r_j (as norm2(x_j - x_i) < (r_i + r_j)^2, the same bits), else 0; the
