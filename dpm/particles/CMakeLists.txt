@@ -7,6 +7,7 @@ add_library(sfb_dpm_particles
   src/soft_sphere.cpp
   src/contact_batch.cpp
   src/touching_pairs.cpp
+  src/verlet_pass.cpp
 )
 add_library(sfb::dpm_particles ALIAS sfb_dpm_particles)
 target_include_directories(sfb_dpm_particles PUBLIC include)
@@ -18,6 +19,6 @@ target_compile_options(sfb_dpm_particles PRIVATE -fno-math-errno)  # sqrt withou
 # The batched contact kernel is built for several instruction sets (contact_batch.hpp); without
 # contraction into fused multiply-adds each gives the same bits; without trapping math the
 # selects of soft_contact.hpp may compute both sides.
-# The same for the touching-pairs test. Their 4-lane vectors (lanes4.hpp) pass only between
+# The same for the touching-pairs test and the Verlet pass. Their 4-lane vectors (lanes4.hpp) pass only between
 # inlined helpers, so the ABI note on passing them (-Wpsabi) does not apply.
-set_source_files_properties(src/contact_batch.cpp src/touching_pairs.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")
+set_source_files_properties(src/contact_batch.cpp src/touching_pairs.cpp src/verlet_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")

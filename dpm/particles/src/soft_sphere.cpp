@@ -9,6 +9,7 @@
 
 #include "contact_batch.hpp"
 #include "sfb/core/error.hpp"
+#include "verlet_pass.hpp"
 
 namespace sfb::dpm {
 namespace {
@@ -119,25 +120,27 @@ void SoftSphereSolver::set_gravity_forces() {
 // neighbour-list build and flags particles that left the box.
 double SoftSphereSolver::kick_and_drift(double dt, double closing_kick) {
   const std::size_t n = p_.size();
-  const Vec3* built = neighbors_.built_positions();
-  const bool have_built = neighbors_.built_for(n);
+  const VerletArrays arrays{
+      p_.position.data(),    p_.velocity.data(),
+      p_.omega.data(),       p_.force.data(),
+      p_.torque.data(),      p_.inv_mass.data(),
+      p_.inv_inertia.data(), neighbors_.built_for(n) ? neighbors_.built_positions() : nullptr};
+  constexpr std::size_t kBlock = 2048;  // particles per task, a multiple of four
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
   double max_d2 = 0;
-  std::int64_t outside = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(+ : outside) \
-    if (n >= kParallelThreshold)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (closing_kick != 0) {  // the same two additions as in two passes: the same bits
-      p_.velocity[i] += (closing_kick * p_.inv_mass[i]) * p_.force[i];
-      p_.omega[i] += (closing_kick * p_.inv_inertia[i]) * p_.torque[i];
-    }
-    p_.velocity[i] += (0.5 * dt * p_.inv_mass[i]) * p_.force[i];
-    p_.omega[i] += (0.5 * dt * p_.inv_inertia[i]) * p_.torque[i];
-    p_.position[i] += dt * p_.velocity[i];
-    if (have_built) max_d2 = std::max(max_d2, norm2(p_.position[i] - built[i]));
-    if (!box_.contains(p_.position[i])) ++outside;
+  bool outside = false;
+#pragma omp parallel for schedule(static) reduction(max       \
+                                                    : max_d2) \
+    reduction(||                                              \
+              : outside) if (n >= kParallelThreshold)
+  for (std::size_t k = 0; k < blocks; ++k) {
+    const DriftResult r = sfb::dpm::kick_and_drift(
+        arrays, k * kBlock, std::min(n, (k + 1) * kBlock), dt, closing_kick, box_);
+    max_d2 = std::max(max_d2, r.max_d2);
+    outside = outside || r.outside;
   }
-  if (outside > 0) report_outside();
-  return have_built ? max_d2 : INFINITY;
+  if (outside) report_outside();
+  return arrays.built ? max_d2 : INFINITY;
 }
 
 void SoftSphereSolver::report_outside() const {
@@ -255,7 +258,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       for (std::size_t s = parity; s < ranges; s += 2) {
         worst = {};
         int contacts = 0;
-        for (auto i = range_start(s); i < range_start(s + 1); ++i) {
+        const std::int32_t first = range_start(s), end = range_start(s + 1);
+        for (auto i = first; i < end; ++i) {
           const auto ui = static_cast<std::size_t>(i);
           const Vec3 xi = x[i];
           const double ri = r[i];
@@ -286,8 +290,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
         if (pairs) {
           // The slab's pairs in one flat loop (a loop per row mispredicts its end once a
           // row): which touch (touching_pairs.hpp), then those into the batch.
-          const std::int32_t k0 = nl.row_start(static_cast<std::size_t>(range_start(s)));
-          const std::int32_t k1 = nl.row_start(static_cast<std::size_t>(range_start(s + 1)));
+          const std::int32_t k0 = nl.row_start(static_cast<std::size_t>(first));
+          const std::int32_t k1 = nl.row_start(static_cast<std::size_t>(end));
           if (hits.size() < static_cast<std::size_t>(k1 - k0))
             hits.resize(k1 - k0), ended.resize(k1 - k0);
           std::int32_t n_ended = 0;

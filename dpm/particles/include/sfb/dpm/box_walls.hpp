@@ -21,6 +21,11 @@ struct BoxWalls {
     return x.x >= lower.x && x.x <= upper.x && x.y >= lower.y && x.y <= upper.y && x.z >= lower.z &&
            x.z <= upper.z;
   }
+  // The same, for loops over every particle: six comparisons and no branch.
+  bool contains_branch_free(Vec3 x) const {
+    return (x.x >= lower.x) & (x.x <= upper.x) & (x.y >= lower.y) & (x.y <= upper.y) &
+           (x.z >= lower.z) & (x.z <= upper.z);
+  }
 };
 
 }  // namespace sfb::dpm
