@@ -9,9 +9,9 @@ add_library(sfb_dpm_hard
 add_library(sfb::dpm_hard ALIAS sfb_dpm_hard)
 target_include_directories(sfb_dpm_hard PUBLIC include)
 target_link_libraries(sfb_dpm_hard PUBLIC sfb::dpm_particles)
-target_compile_options(sfb_dpm_hard PRIVATE -fno-math-errno)  # sqrt without the errno branch
-# The pair collision times are built for several instruction sets (hard_flight.hpp); without
-# contraction into fused multiply-adds each gives the same bits; without trapping math the
-# selects may compute both sides. Its 4-lane vectors (lanes4.hpp) pass only between inlined
-# helpers, so the ABI note on passing them (-Wpsabi) does not apply.
-set_source_files_properties(src/earliest_partner_collision.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")
+# sqrt without the errno branch; no contraction into fused multiply-adds, so that the pair
+# kernel built for several instruction sets (hard_flight.hpp) gives the same bits on each.
+target_compile_options(sfb_dpm_hard PRIVATE -fno-math-errno -ffp-contract=off)
+# Its 4-lane vectors (lanes4.hpp) pass only between inlined helpers, so the ABI note on passing
+# them (-Wpsabi) does not apply.
+set_source_files_properties(src/earliest_partner_collision.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")

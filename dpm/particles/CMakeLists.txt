@@ -15,10 +15,12 @@ target_link_libraries(sfb_dpm_particles PUBLIC sfb::core)
 if(SFB_OPENMP)
   target_link_libraries(sfb_dpm_particles PUBLIC OpenMP::OpenMP_CXX)
 endif()
-target_compile_options(sfb_dpm_particles PRIVATE -fno-math-errno)  # sqrt without the errno branch
-# The batched contact kernel is built for several instruction sets (contact_batch.hpp); without
-# contraction into fused multiply-adds each gives the same bits; without trapping math the
-# selects of soft_contact.hpp may compute both sides.
-# The same for the touching-pairs test and the Verlet pass. Their 4-lane vectors (lanes4.hpp) pass only between
-# inlined helpers, so the ABI note on passing them (-Wpsabi) does not apply.
-set_source_files_properties(src/contact_batch.cpp src/touching_pairs.cpp src/verlet_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-Wno-psabi")
+# sqrt without the errno branch; no contraction into fused multiply-adds anywhere, so that the
+# kernels built for several instruction sets (contact_batch.hpp, touching_pairs.hpp,
+# verlet_pass.hpp) give the same bits as each other and as the scalar code around them, also in
+# builds for machines with FMA.
+target_compile_options(sfb_dpm_particles PRIVATE -fno-math-errno -ffp-contract=off)
+# Without trapping math the selects of soft_contact.hpp may compute both sides. The kernels'
+# 4-lane vectors (lanes4.hpp) pass only between inlined helpers, so the ABI note on passing them
+# (-Wpsabi) does not apply.
+set_source_files_properties(src/contact_batch.cpp src/touching_pairs.cpp src/verlet_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-Wno-psabi")

@@ -1,9 +1,11 @@
 #include <cmath>
+#include <cstddef>
 
 #include "sfb/dpm/hard_flight.hpp"
 #include "sfb/dpm/lanes4.hpp"
 
 namespace sfb::dpm {
+using lanes4::at;
 using lanes4::broadcast;
 using lanes4::load;
 using lanes4::transpose;
@@ -36,8 +38,8 @@ earliest_partner_collision(const Flight& a, std::int32_t self, const Flight* f,
     const v4d c = rx * rx + ry * ry + rz * rz - sigma * sigma;
     const v4l may_meet = (c + 2 * b * best.s <= 0) & (b < 0);
     if (!lanes4::any(may_meet)) return;
-    for (int l = 0; l < 4; ++l) {
-      if (!may_meet[l]) continue;
+    for (int l = 0; l < 4; ++l) {  // the test again against the best so far, as one at a time
+      if (!may_meet[l] || c[l] + 2 * b[l] * best.s > 0) continue;
       double s = 0;  // touching or overlapping while approaching: now
       if (c[l] > 0) {
         const double disc = b[l] * b[l] - (ux[l] * ux[l] + uy[l] * uy[l] + uz[l] * uz[l]) * c[l];

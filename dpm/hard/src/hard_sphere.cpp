@@ -42,8 +42,14 @@ bool finite(Vec3 a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
+// Bit for bit, as first_changed() compares: a change of sign of a zero is a change too, and a
+// NaN never equals anything the solver holds.
+bool same(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
 bool same(Vec3 a, Vec3 b) {
-  return a.x == b.x && a.y == b.y && a.z == b.z;
+  return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
 }
 
 }  // namespace
@@ -222,8 +228,8 @@ bool HardSphereSolver::take_state() {
 
 // Whether the caller left particle i's radius, masses and species as the solver has them.
 bool HardSphereSolver::same_body(std::size_t i) const {
-  return p_.radius[i] == f_[i].r && p_.inv_mass[i] == body_[i].inv_mass &&
-         p_.inv_inertia[i] == body_[i].inv_inertia && p_.species[i] == body_[i].species;
+  return same(p_.radius[i], f_[i].r) && same(p_.inv_mass[i], body_[i].inv_mass) &&
+         same(p_.inv_inertia[i], body_[i].inv_inertia) && p_.species[i] == body_[i].species;
 }
 
 // The first particle whose state differs from the solver's copy, or n. Most steps nothing

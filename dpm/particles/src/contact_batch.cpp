@@ -1,6 +1,7 @@
 #include "contact_batch.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 #include "sfb/dpm/lanes4.hpp"
 
@@ -36,37 +37,34 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void gather_pairs(
       i[l] = s.owner[k[l]];
       j[l] = s.neighbor[k[l]];
     }
-    auto rows = [](const auto* records, const std::int32_t* at, auto field, v4d& c0, v4d& c1,
-                   v4d& c2, v4d& c3) __attribute__((always_inline)) {
-      transpose(load(field(records[at[0]])), load(field(records[at[1]])),
-                load(field(records[at[2]])), load(field(records[at[3]])), c0, c1, c2, c3);
+    // The row `offset` bytes into each of the four records records[at[l]], transposed.
+    auto rows = [](const auto* records, const std::int32_t* at, std::size_t offset, v4d& c0,
+                   v4d& c1, v4d& c2, v4d& c3) __attribute__((always_inline)) {
+      transpose(load(lanes4::at(records[at[0]], offset)), load(lanes4::at(records[at[1]], offset)),
+                load(lanes4::at(records[at[2]], offset)), load(lanes4::at(records[at[3]], offset)),
+                c0, c1, c2, c3);
     };
+    constexpr std::size_t kVelocity = offsetof(MotionRecord, vx),
+                          kSpin = offsetof(MotionRecord, wx);
+    // A history is shear then normal (48 bytes): rows at the shear's x and at its z.
+    constexpr std::size_t kShear = offsetof(ContactHistory, shear), kNormal = kShear + 16;
     // Field by field, so that few lanes are live at once (AVX2 has 16 registers).
     const int c = b.size + g;
     v4d xi, yi, zi, ri, xj, yj, zj, rj, unused;
-    rows(
-        s.spheres, i, [](const SphereRecord& q) { return &q.x; }, xi, yi, zi, ri);
-    rows(
-        s.spheres, j, [](const SphereRecord& q) { return &q.x; }, xj, yj, zj, rj);
+    rows(s.spheres, i, 0, xi, yi, zi, ri);
+    rows(s.spheres, j, 0, xj, yj, zj, rj);
     store(&b.d.x[c], xj - xi), store(&b.d.y[c], yj - yi), store(&b.d.z[c], zj - zi);
     store(&b.reach[c], ri + rj);
-    rows(
-        s.motion, i, [](const MotionRecord& q) { return &q.vx; }, xi, yi, zi, unused);
-    rows(
-        s.motion, j, [](const MotionRecord& q) { return &q.vx; }, xj, yj, zj, unused);
+    rows(s.motion, i, kVelocity, xi, yi, zi, unused);
+    rows(s.motion, j, kVelocity, xj, yj, zj, unused);
     store(&b.v_ab.x[c], xi - xj), store(&b.v_ab.y[c], yi - yj), store(&b.v_ab.z[c], zi - zj);
-    rows(
-        s.motion, i, [](const MotionRecord& q) { return &q.wx; }, xi, yi, zi, unused);
-    rows(
-        s.motion, j, [](const MotionRecord& q) { return &q.wx; }, xj, yj, zj, unused);
+    rows(s.motion, i, kSpin, xi, yi, zi, unused);
+    rows(s.motion, j, kSpin, xj, yj, zj, unused);
     store(&b.r_omega.x[c], xi + xj), store(&b.r_omega.y[c], yi + yj);
     store(&b.r_omega.z[c], zi + zj);
-    // A history is shear then normal (48 bytes): rows at the shear's x and at its z.
-    rows(
-        s.history, k, [](const ContactHistory& q) { return &q.shear.x; }, xi, yi, zi, unused);
+    rows(s.history, k, kShear, xi, yi, zi, unused);
     store(&b.shear.x[c], xi), store(&b.shear.y[c], yi), store(&b.shear.z[c], zi);
-    rows(
-        s.history, k, [](const ContactHistory& q) { return &q.shear.z; }, unused, xi, yi, zi);
+    rows(s.history, k, kNormal, unused, xi, yi, zi);  // (shear z, normal x, y, z)
     store(&b.normal.x[c], xi), store(&b.normal.y[c], yi), store(&b.normal.z[c], zi);
     for (int l = 0; l < 4; ++l) {
       b.a[c + l] = i[l], b.b[c + l] = j[l], b.history[c + l] = s.history + k[l];

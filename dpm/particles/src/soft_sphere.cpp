@@ -129,13 +129,12 @@ double SoftSphereSolver::kick_and_drift(double dt, double closing_kick) {
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   double max_d2 = 0;
   bool outside = false;
-#pragma omp parallel for schedule(static) reduction(max       \
-                                                    : max_d2) \
-    reduction(||                                              \
-              : outside) if (n >= kParallelThreshold)
+  // clang-format off
+#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(|| : outside) if (n >= kParallelThreshold)
+  // clang-format on
   for (std::size_t k = 0; k < blocks; ++k) {
-    const DriftResult r = sfb::dpm::kick_and_drift(
-        arrays, k * kBlock, std::min(n, (k + 1) * kBlock), dt, closing_kick, box_);
+    const DriftResult r = kick_and_drift_range(arrays, k * kBlock, std::min(n, (k + 1) * kBlock),
+                                               dt, closing_kick, box_);
     max_d2 = std::max(max_d2, r.max_d2);
     outside = outside || r.outside;
   }
@@ -167,11 +166,11 @@ void SoftSphereSolver::rebuild_neighbors() {
   flag_wall_contacts();
 }
 
-// Contact forces over a sub-step of dt and the closing half kick of `half_kick` seconds, in one
-// parallel region. Slab by slab (even slabs, then odd: neighbor_list.hpp), each particle's wall
-// contacts and then its listed pairs that touch are gathered into a batch whose forces are
-// computed several at a time (contact_batch.hpp) and then added in list order: race-free, and
-// the same sums in the same order whatever the thread count.
+// Contact forces over a sub-step of dt and the closing half kick of `half_kick` seconds (none
+// if 0), in one parallel region. Slab by slab (even slabs, then odd: neighbor_list.hpp), the
+// slab's wall contacts and then its listed pairs that touch are gathered into a batch whose
+// forces are computed several at a time (contact_batch.hpp) and then added in batch order:
+// race-free, and the same sums in the same order whatever the thread count.
 void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   const std::size_t n = p_.size();
   NeighborList& nl = neighbors_;
@@ -275,8 +274,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
                    << wi;
           }
           ContactHistory* hist = wall_history + 6 * ui;
-          for (unsigned ended = wall_touching_[ui] & ~now; ended; ended &= ended - 1)
-            hist[std::countr_zero(ended)] = {};  // a contact that has ended forgets its history
+          for (unsigned gone = wall_touching_[ui] & ~now; gone; gone &= gone - 1)
+            hist[std::countr_zero(gone)] = {};  // a contact that has ended forgets its history
           wall_touching_[ui] = static_cast<std::uint8_t>(now);
           for (unsigned t = now; t; t &= t - 1) {
             const int wi = std::countr_zero(t), axis = wi / 2;
@@ -367,6 +366,7 @@ void SoftSphereSolver::restore(Snapshot s) {
   forces_valid_ = s.forces_valid;
   radius_at_build_ = std::move(s.radius_at_build);
   growth_ = 0;
+  pending_kick_ = 0;  // snapshots are taken between flow steps, where no kick is pending
   flag_wall_contacts();
 }
 
@@ -380,6 +380,7 @@ void SoftSphereSolver::step() {
 void SoftSphereSolver::sub_step(bool close) {
   const bool pairs = settings_.pair_contacts;
   double closing_kick = pending_kick_;
+  pending_kick_ = 0;  // taken now: an error below leaves no kick to give twice
   if (!forces_valid_) {
     if (pairs && !neighbors_.built_for(p_.size())) rebuild_neighbors();
     forces_and_kick(0.0, 0.0);
@@ -390,8 +391,9 @@ void SoftSphereSolver::sub_step(bool close) {
   // Two spheres that each moved d closer and grew by g still touch no unlisted partner while
   // 2 (d + g) <= skin.
   if (pairs && std::sqrt(max_d2) + growth_ > 0.5 * neighbors_.skin()) rebuild_neighbors();
-  forces_and_kick(dt_, close ? 0.5 * dt_ : 0.0);
+  // Set before the forces: if they stop with an error, the kick they owe stays pending.
   pending_kick_ = close ? 0.0 : 0.5 * dt_;
+  forces_and_kick(dt_, close ? 0.5 * dt_ : 0.0);
   ++counters_.steps;
   counters_.rebuilds = neighbors_.rebuilds();
 }
@@ -405,7 +407,6 @@ void SoftSphereSolver::advance(double duration) {
   if (radius_at_build_.size() == p_.size())
     for (std::size_t i = 0; i < p_.size(); ++i)
       growth_ = std::max(growth_, p_.radius[i] - radius_at_build_[i]);
-  pending_kick_ = 0;  // left over only by a sub-step stopped with an error
   for (std::int64_t s = 0; s < steps; ++s) sub_step(s + 1 == steps);
   dt_ = saved;
 }

@@ -19,10 +19,10 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) std::int32_t find_t
   auto group = [&](std::int32_t k, const std::int32_t* a, const std::int32_t* b, int lanes)
       __attribute__((always_inline)) {
     v4d xa, ya, za, ra, xb, yb, zb, rb;
-    transpose(load(&spheres[a[0]].x), load(&spheres[a[1]].x), load(&spheres[a[2]].x),
-              load(&spheres[a[3]].x), xa, ya, za, ra);
-    transpose(load(&spheres[b[0]].x), load(&spheres[b[1]].x), load(&spheres[b[2]].x),
-              load(&spheres[b[3]].x), xb, yb, zb, rb);
+    transpose(load(&spheres[a[0]]), load(&spheres[a[1]]), load(&spheres[a[2]]),
+              load(&spheres[a[3]]), xa, ya, za, ra);
+    transpose(load(&spheres[b[0]]), load(&spheres[b[1]]), load(&spheres[b[2]]),
+              load(&spheres[b[3]]), xb, yb, zb, rb);
     const v4d dx = xb - xa, dy = yb - ya, dz = zb - za;
     const v4d reach = ra + rb;
     const v4l touches = dx * dx + dy * dy + dz * dz < reach * reach;

@@ -8,21 +8,21 @@ namespace sfb::dpm {
 namespace {
 
 using lanes4::load, lanes4::store, lanes4::v4d, lanes4::v4l;
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "four Vec3s are three rows of four doubles");
 
 // The Vec3s of four particles as three rows of lanes: (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3).
 struct Rows {
   v4d r[3];
 };
 
-[[gnu::always_inline]] inline Rows load_rows(const Vec3* p) {
-  const double* d = &p->x;
-  return {{load(d), load(d + 4), load(d + 8)}};
+[[gnu::always_inline]] inline Rows load_rows(const Vec3* p) {  // the 96 bytes of p[0 .. 4)
+  const char* d = reinterpret_cast<const char*>(p);
+  return {{load(d), load(d + 32), load(d + 64)}};
 }
 
 [[gnu::always_inline]] inline void store_rows(Vec3* p, const Rows& v) {
-  double* d = &p->x;
-  store(d, v.r[0]), store(d + 4, v.r[1]), store(d + 8, v.r[2]);
+  char* d = reinterpret_cast<char*>(p);
+  store(d, v.r[0]), store(d + 32, v.r[1]), store(d + 64, v.r[2]);
 }
 
 // A factor per particle, spread over the three rows to meet its particle's components.
@@ -53,7 +53,7 @@ void one(const VerletArrays& a, std::size_t i, double dt, double closing_kick, c
 
 }  // namespace
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) DriftResult kick_and_drift(
+__attribute__((target_clones("avx512f", "avx2", "default"))) DriftResult kick_and_drift_range(
     const VerletArrays& a, std::size_t begin, std::size_t end, double dt, double closing_kick,
     const BoxWalls& box) {
   DriftResult r;

@@ -27,7 +27,7 @@ struct DriftResult {
 // (v += closing_kick F / m, omega += closing_kick T / I), the opening half kick over dt / 2,
 // and the drift x += dt v. Built for several instruction sets and picked at run time; with
 // contraction off, each gives the bits of doing it one particle at a time.
-DriftResult kick_and_drift(const VerletArrays& a, std::size_t begin, std::size_t end, double dt,
-                           double closing_kick, const BoxWalls& box);
+DriftResult kick_and_drift_range(const VerletArrays& a, std::size_t begin, std::size_t end,
+                                 double dt, double closing_kick, const BoxWalls& box);
 
 }  // namespace sfb::dpm

@@ -153,6 +153,29 @@ TEST(Guards, SameInputSameOutput) {
   }
 }
 
+// The caller's changes between flow steps are taken whatever comes before them in the slots,
+// even after a change of the sign of a zero only: elastic smooth spheres keep the energy the
+// caller gave them (a change that was missed would be undone at the end of the step).
+TEST(Guards, ChangesAfterASignOfZeroAreTaken) {
+  Gas gas = make_gas(500, 0.2, 1.0, 3);
+  gas.p.velocity[0].x = 0.0;
+  const ContactTable table({"glass"}, {1.0, 0.0, 0.33}, 1e4);
+  HardSphereSettings s;
+  s.gravity = {0, 0, 0};
+  HardSphereSolver solver(gas.p, gas.box, table, {0}, s);
+  solver.advance(kStep);
+  int flipped = 0;
+  for (Vec3& v : gas.p.velocity)
+    if (v.x == 0) v.x = -0.0, ++flipped;
+  ASSERT_GT(flipped, 0);
+  Vec3& last = gas.p.velocity.back();  // a real change, in the last slot
+  last = 2.0 * last;
+  const double given = solver.kinetic_energy();
+  for (int k = 0; k < 20; ++k) solver.advance(kStep);
+  EXPECT_GT(solver.counters().collisions, 100u);
+  EXPECT_NEAR(solver.kinetic_energy(), given, 1e-12 * given);
+}
+
 // The run loop's view: both contact models behind ParticleCollisions (the soft one through the
 // adapter) run the same head-on elastic collision in flow steps and agree.
 TEST(Interface, HardAndSoftRunBehindParticleCollisions) {

@@ -106,8 +106,9 @@ TEST(SoftSphere, OneAndTwoThreadsGiveIdenticalResults) {
 // pass over all particles fewer); the result is bit for bit that of closing every sub-step.
 TEST(SoftSphere, AdvanceGivesTheBitsOfClosedSubSteps) {
   ContactTable table({"glass"}, {0.9, 0.1, 0.33}, 1e4);
-  ParticleState deferred = gas(8, 3.0e-3, 0.3, 7), closed = deferred;
-  const BoxWalls box = closed_box({0.024, 0.024, 0.03});
+  // 729 spheres: not a multiple of four, so the Verlet pass's one-at-a-time tail runs too.
+  ParticleState deferred = gas(9, 3.0e-3, 0.3, 7), closed = deferred;
+  const BoxWalls box = closed_box({0.027, 0.027, 0.03});
   SoftSphereSettings s;
   SoftSphereSolver a(deferred, box, table, {0}, s), b(closed, box, table, {0}, s);
   constexpr int kSubSteps = 20;

@@ -3,6 +3,7 @@
 // pairs otherwise, the same IEEE arithmetic either way. For kernels that load records of four
 // doubles by index (a gather) and work on one field of four records at a time. Pass these only
 // between inlined functions: their ABI differs between instruction sets (-Wno-psabi).
+#include <cstddef>
 #include <cstring>
 
 namespace sfb::dpm::lanes4 {
@@ -10,14 +11,21 @@ namespace sfb::dpm::lanes4 {
 typedef double v4d __attribute__((vector_size(32)));
 typedef long long v4l __attribute__((vector_size(32)));
 
-[[gnu::always_inline]] inline v4d load(const double* p) {
+// Four doubles from the bytes at p (memcpy: any alignment, no aliasing question).
+[[gnu::always_inline]] inline v4d load(const void* p) {
   v4d v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 
-[[gnu::always_inline]] inline void store(double* p, v4d v) {
+[[gnu::always_inline]] inline void store(void* p, v4d v) {
   std::memcpy(p, &v, sizeof v);
+}
+
+// The address `offset` bytes into a record (a row of it that spans several members).
+template <class Record>
+[[gnu::always_inline]] inline const void* at(const Record& record, std::size_t offset) {
+  return reinterpret_cast<const char*>(&record) + offset;
 }
 
 [[gnu::always_inline]] inline v4d broadcast(double a) {

@@ -11,8 +11,8 @@
 #include "sfb/dpm/collision_model.hpp"
 #include "sfb/dpm/contact_table.hpp"
 #include "sfb/dpm/neighbor_list.hpp"
+#include "sfb/dpm/particle_records.hpp"
 #include "sfb/dpm/particle_state.hpp"
-#include "sfb/dpm/touching_pairs.hpp"
 
 namespace sfb::dpm {
 
@@ -98,7 +98,9 @@ class SoftSphereSolver final : public ParticleCollisions {
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   bool forces_valid_ = false;
-  double pending_kick_ = 0;  // s, a half kick left to the next sub-step (0 between flow steps)
+  // s, a closing half kick left to the next sub-step: 0 between flow steps, unless a sub-step
+  // stopped with an error after computing its forces.
+  double pending_kick_ = 0;
   // Per slab, filled by the force loop: the worst overlap seen and the contacts counted.
   struct WorstOverlap {
     double fraction = 0;
