@@ -42,10 +42,14 @@ bool finite(Vec3 a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
-// Bit for bit, as first_changed() compares: a change of sign of a zero is a change too, and a
-// NaN never equals anything the solver holds.
+// The caller's state is compared with the solver's bit for bit: a change of sign of a zero is
+// a change too, and a NaN never equals anything the solver holds. 0 where a and b agree.
+std::uint64_t bit_difference(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) ^ std::bit_cast<std::uint64_t>(b);
+}
+
 bool same(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  return bit_difference(a, b) == 0;
 }
 
 bool same(Vec3 a, Vec3 b) {
@@ -238,16 +242,14 @@ bool HardSphereSolver::same_body(std::size_t i) const {
 std::size_t HardSphereSolver::first_changed() const {
   constexpr std::size_t kBlock = 64;
   const std::size_t n = p_.size();
-  auto bits = [](double a, double b) {
-    return std::bit_cast<std::uint64_t>(a) ^ std::bit_cast<std::uint64_t>(b);
-  };
   auto difference = [&](std::size_t i) {  // 0 if particle i is as the solver has it
     const Vec3 x = p_.position[i], v = p_.velocity[i];
     const Flight& f = f_[i];
     const Body& b = body_[i];
-    return bits(x.x, f.x.x) | bits(x.y, f.x.y) | bits(x.z, f.x.z) | bits(v.x, f.v.x) |
-           bits(v.y, f.v.y) | bits(v.z, f.v.z) | bits(p_.radius[i], f.r) |
-           bits(p_.inv_mass[i], b.inv_mass) | bits(p_.inv_inertia[i], b.inv_inertia) |
+    return bit_difference(x.x, f.x.x) | bit_difference(x.y, f.x.y) | bit_difference(x.z, f.x.z) |
+           bit_difference(v.x, f.v.x) | bit_difference(v.y, f.v.y) | bit_difference(v.z, f.v.z) |
+           bit_difference(p_.radius[i], f.r) | bit_difference(p_.inv_mass[i], b.inv_mass) |
+           bit_difference(p_.inv_inertia[i], b.inv_inertia) |
            static_cast<std::uint64_t>(p_.species[i] ^ b.species);
   };
   for (std::size_t start = 0; start < n; start += kBlock) {
@@ -298,7 +300,7 @@ void HardSphereSolver::predict(std::int32_t i) {
     }
   }
   const PartnerCollision partner = earliest_partner_collision(
-      {x, a.t, a.v, a.r}, i, f_.data(), first, static_cast<std::int32_t>(end - first), now_, best);
+      {x, now_, a.v, a.r}, i, f_.data(), first, static_cast<std::int32_t>(end - first), now_, best);
   if (partner.with >= 0) best = partner.s, with = partner.with;
   counters_.predictions += static_cast<std::uint64_t>(end - first);
   const auto ui = static_cast<std::size_t>(i);

@@ -1,5 +1,4 @@
 #include "sfb/dpm/soft_sphere.hpp"
-#include "sfb/dpm/touching_pairs.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -9,6 +8,7 @@
 
 #include "contact_batch.hpp"
 #include "sfb/core/error.hpp"
+#include "sfb/dpm/touching_pairs.hpp"
 #include "verlet_pass.hpp"
 
 namespace sfb::dpm {
@@ -248,6 +248,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
       b.sqrt_m_ab[c] = sqrt_m_ab;
       b.pair_class[c] = pair_class;
     };
+    // Room for the pairs of any slab (most_pairs_in_a_slab).
     std::vector<std::int32_t> hits(nl.most_pairs_in_a_slab()), ended(hits.size());
     const PairSources sources{spheres,         motion,           owner, neighbor, nl.histories(),
                               nl.sqrt_m_abs(), nl.pair_classes()};
@@ -291,8 +292,6 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
           // row): which touch (touching_pairs.hpp), then those into the batch.
           const std::int32_t k0 = nl.row_start(static_cast<std::size_t>(first));
           const std::int32_t k1 = nl.row_start(static_cast<std::size_t>(end));
-          if (hits.size() < static_cast<std::size_t>(k1 - k0))
-            hits.resize(k1 - k0), ended.resize(k1 - k0);
           std::int32_t n_ended = 0;
           const std::int32_t m = find_touching_pairs(spheres, owner, neighbor, k0, k1, touching,
                                                      hits.data(), ended.data(), &n_ended);
