@@ -23,6 +23,7 @@
 #include <omp.h>
 #endif
 
+#include "bits_hash.hpp"
 #include "sfb/dpm/gas/solver.hpp"
 
 using namespace sfb::dpm;
@@ -77,6 +78,15 @@ void run(benchmark::State& state, const StaggeredGrid& grid, bool pseudo_2d) {
     ++steps;
   }
   const double t = sum.total();
+  // The state after 300 + 20 steps (the timed ones vary in number): equal for equal bits.
+  GasSolver check(grid, spouting(grid, pseudo_2d), air, opt);
+  for (int n = 0; n < 320; ++n) check.step(src);
+  const GasState& s = check.state();
+  std::uint64_t h = sfb::bench::hash_bits(sfb::bench::kHashStart, s.pressure);
+  for (int a = 0; a < 3; ++a) h = sfb::bench::hash_bits(h, s.velocity[a]);
+  state.SetLabel(std::string(pressure_solver_name(opt.pressure_solver)) + ", " +
+                 std::to_string(opt.correctors) + " corr, " + std::to_string(state.range(2)) +
+                 " thr, state " + std::to_string(h));
   state.counters["p_iter/step"] = p_iter / steps;
   state.counters["mom_iter/step"] = m_iter / steps;
   state.counters["mom_asm"] = sum.momentum_assembly / t;
@@ -84,9 +94,6 @@ void run(benchmark::State& state, const StaggeredGrid& grid, bool pseudo_2d) {
   state.counters["p_asm"] = sum.pressure_assembly / t;
   state.counters["p_solve"] = sum.pressure_solve / t;
   state.counters["other"] = sum.other / t;
-  state.SetLabel(std::string(pressure_solver_name(opt.pressure_solver)) + ", " +
-                 std::to_string(opt.correctors) + " corr, " + std::to_string(state.range(2)) +
-                 " thr");
 }
 
 void BM_GasStepPseudo2D(benchmark::State& state) {

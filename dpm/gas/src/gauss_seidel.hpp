@@ -6,6 +6,7 @@
 // early when a sweep reduces the residual by less than `slow` (viscous-dominated cases with
 // large time steps), and the caller then finishes with a Krylov solver. Serial and in one
 // fixed order: the same result for any thread count. Internal to sfb_dpm_gas.
+#include "sfb/dpm/gas/grid.hpp"
 #include "stencil_matrix.hpp"
 
 namespace sfb::dpm::detail {
@@ -16,7 +17,9 @@ struct GaussSeidelResult {
   double relative_residual = 0;  // ||b - A x||_2 / ||b||_2 at the end
 };
 
-GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, const double* b, double* x,
-                                         double tolerance, int max_sweeps, double slow = 0.5);
+// M is the 7-point matrix of a structured grid of `dims` points (x fastest).
+GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
+                                         double* x, double tolerance, int max_sweeps,
+                                         double slow = 0.5);
 
 }  // namespace sfb::dpm::detail

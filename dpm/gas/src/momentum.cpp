@@ -14,8 +14,9 @@ namespace sfb::dpm {
 int GasSolver::Impl::solve_momentum(int a) {
   double* x = s.velocity[a].data();
   const int max_sweeps = std::min(kGaussSeidelSweeps, opt.momentum_max_iterations);
-  const detail::GaussSeidelResult gs = detail::symmetric_gauss_seidel(
-      momentum[a], momentum_rhs[a].data(), x, opt.momentum_tolerance, max_sweeps);
+  const detail::GaussSeidelResult gs =
+      detail::symmetric_gauss_seidel(momentum[a], grid.face_dims(a), momentum_rhs[a].data(), x,
+                                     opt.momentum_tolerance, max_sweeps);
   if (gs.converged && std::isfinite(gs.relative_residual)) return gs.sweeps;
   MomentumKrylov& k = momentum_solver[a];
   k.compute(momentum[a].A);
