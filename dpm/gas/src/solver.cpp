@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "sfb/core/error.hpp"
 #include "solver_impl.hpp"
@@ -44,6 +45,25 @@ void check_options(const GasSolverOptions& o, const GasProperties& gas) {
   if (gas.compressible && !(gas.molar_mass > 0 && gas.temperature > 0))
     bad_gas("molar_mass/temperature", "positive values (kg mol-1, K)");
   if (!gas.compressible && !(gas.density > 0)) bad_gas("density", "a density > 0 kg m-3");
+}
+
+// f(a) for every axis with momentum unknowns, the axes concurrently (one per thread; each
+// axis's work is independent of the others', so the result is the same for any thread
+// count). An exception from an axis is rethrown after the loop, the lowest axis's first.
+template <class F>
+void for_each_momentum_axis(const std::array<bool, 3>& active, F&& f) {
+  std::array<std::exception_ptr, 3> error;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int a = 0; a < 3; ++a) {
+    if (!active[a]) continue;
+    try {
+      f(a);
+    } catch (...) {
+      error[a] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace
@@ -311,21 +331,20 @@ StepReport GasSolver::step(const GasSources& sources) {
   m.step_pressure = m.s.pressure;
   rep.timings.other += seconds_since(t0);
 
-  for (int a = 0; a < 3; ++a) {
-    if (!m.has_unknowns[a]) continue;
-    t0 = Clock::now();
-    m.assemble_momentum(a, sources);
-    rep.timings.momentum_assembly += seconds_since(t0);
-    t0 = Clock::now();
-    rep.momentum_iterations[a] = m.solve_momentum(a);
-    rep.timings.momentum_solve += seconds_since(t0);
-  }
+  // The predictors of all axes are assembled from the same old velocities (the explicit
+  // cross terms use u^n of the other axes), then solved.
+  t0 = Clock::now();
+  for_each_momentum_axis(m.has_unknowns, [&](int a) { m.assemble_momentum(a, sources); });
+  rep.timings.momentum_assembly += seconds_since(t0);
+  t0 = Clock::now();
+  for_each_momentum_axis(m.has_unknowns,
+                         [&](int a) { rep.momentum_iterations[a] = m.solve_momentum(a); });
+  rep.timings.momentum_solve += seconds_since(t0);
 
   for (int corrector = 1; corrector <= m.opt.correctors; ++corrector) {
     t0 = Clock::now();
     if (corrector > 1) {
-      for (int a = 0; a < 3; ++a)
-        if (m.has_unknowns[a]) m.momentum_sweep(a);
+      for_each_momentum_axis(m.has_unknowns, [&](int a) { m.momentum_sweep(a); });
       if (m.gas.compressible) m.interpolate_to_faces();  // densities changed
     }
     const double scale = m.assemble_pressure();

@@ -55,7 +55,8 @@ struct GasSolver::Impl {
   std::array<std::vector<double>, 3> eps_face, rho_face, erho_face_old, a_c, coef;
   std::array<Eigen::VectorXd, 3> sweep_residual;
   std::vector<double> step_pressure;  // p^n, at the start of the step
-  std::vector<double> normal_stress;  // explicit normal stress per cell (momentum assembly)
+  // Explicit normal stress per cell, per axis (the axes are assembled concurrently).
+  std::array<std::vector<double>, 3> normal_stress;
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
   std::array<MomentumKrylov, 3> momentum_solver;
