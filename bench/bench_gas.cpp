@@ -105,17 +105,20 @@ void BM_GasStep3D(benchmark::State& state) {
 
 // What the solver tolerances cost in accuracy, per step (the spouting start-up amplifies any
 // perturbation, so runs cannot be compared after many steps): from the pseudo-2D spout after
-// 300 tight steps, one step with pressure_tolerance 10^-a and corrector_reduction 10^-b
-// against one with both at 1e-13. Counters: the largest velocity difference over the largest
-// velocity change of the step, and over the time-discretisation error (two steps of dt/2
-// against one of dt); the largest pressure difference over the pressure drop of the column.
+// 300 tight steps, one step with pressure_tolerance 10^-a, corrector_reduction 10^-b and
+// momentum_tolerance 10^-c against one with all three at 1e-13. Counters: the largest
+// velocity difference over the largest velocity change of the step, and over the
+// time-discretisation error (two steps of dt/2 against one of dt); the largest pressure
+// difference over the pressure drop of the column; the step's pressure CG and momentum
+// Gauss-Seidel iterations.
 void BM_GasToleranceEffect(benchmark::State& state) {
   const StaggeredGrid grid({30, 1, 200}, {0.005, 0.015, 0.005});
   const GasSources src = GasSources::empty(grid);
-  auto solver = [&](double tol, double reduction, double dt) {
+  auto solver = [&](double tol, double reduction, double dt, double momentum_tol = 1e-13) {
     GasSolverOptions opt;
     opt.pressure_tolerance = tol;
     opt.corrector_reduction = reduction;
+    opt.momentum_tolerance = momentum_tol;
     opt.time_step = dt;
     return GasSolver(grid, spouting(grid, true), GasProperties{}, opt);
   };
@@ -123,9 +126,10 @@ void BM_GasToleranceEffect(benchmark::State& state) {
   for (int n = 0; n < 300; ++n) tight.step(src);
   const GasState s0 = tight.state();
   const double t0 = tight.time();
+  StepReport last;
   auto from_s0 = [&](GasSolver gas, int steps) {
     gas.restore(s0, t0, 300);
-    for (int n = 0; n < steps; ++n) gas.step(src);
+    for (int n = 0; n < steps; ++n) last = gas.step(src);
     return gas.state();
   };
   auto max_diff = [](const GasState& x, const GasState& y) {
@@ -139,9 +143,10 @@ void BM_GasToleranceEffect(benchmark::State& state) {
   const GasState half = from_s0(solver(1e-13, 1e-13, 5e-5), 2);
   GasState s;
   for (auto _ : state)
-    s = from_s0(solver(std::pow(10.0, -double(state.range(0))),
-                       std::pow(10.0, -double(state.range(1))), 1e-4),
-                1);
+    s = from_s0(
+        solver(std::pow(10.0, -double(state.range(0))), std::pow(10.0, -double(state.range(1))),
+               1e-4, std::pow(10.0, -double(state.range(2)))),
+        1);
   double dp = 0;
   for (std::size_t c = 0; c < ref.pressure.size(); ++c)
     dp = std::max(dp, std::abs(s.pressure[c] - ref.pressure[c]));
@@ -149,6 +154,11 @@ void BM_GasToleranceEffect(benchmark::State& state) {
   state.counters["du/step_change"] = max_diff(s, ref) / max_diff(ref, s0);
   state.counters["du/time_error"] = max_diff(s, ref) / max_diff(half, ref);
   state.counters["dp/drop"] = dp / (*hi - *lo);
+  double p_iter = 0, m_iter = 0;
+  for (int i : last.pressure_iterations) p_iter += i;
+  for (int i : last.momentum_iterations) m_iter += i;
+  state.counters["p_iter"] = p_iter;
+  state.counters["mom_iter"] = m_iter;
 }
 
 // Plane Poiseuille flow as in tests/dpm/gas/test_poiseuille.cpp: error vs cells across, and
@@ -189,12 +199,16 @@ BENCHMARK(BM_GasStepPseudo2D)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasStep3D)->ArgsProduct({{0, 1}, {1, 2}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasToleranceEffect)
-    ->Args({10, 13})
-    ->Args({10, 3})
-    ->Args({10, 2})
-    ->Args({8, 3})
-    ->Args({7, 3})
-    ->Args({6, 3})
+    ->Args({10, 13, 13})
+    ->Args({10, 3, 13})
+    ->Args({10, 2, 13})
+    ->Args({8, 3, 7})
+    ->Args({7, 3, 7})
+    ->Args({6, 3, 7})
+    ->Args({5, 3, 7})
+    ->Args({8, 3, 6})
+    ->Args({8, 3, 5})
+    ->Args({6, 3, 6})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoiseuilleAccuracy)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel.hpp"
+
 namespace sfb::dpm::detail {
 
 namespace {
@@ -26,18 +28,19 @@ struct Stencil {
 
 template <bool Y>
 double apply_dot(const Stencil& st, const double* diag, const double* v, double* out, long n) {
-  double dot = 0;
-  for (long p = 0; p < n; ++p) {
+  return fixed_order_sum(n, n >= kParallelMin, [&](long p) {
     out[p] = diag[p] * v[p] - st.neighbours<Y>(v, p);
-    dot += v[p] * out[p];
-  }
-  return dot;
+    return v[p] * out[p];
+  });
 }
 
 // One colour of red-black Gauss-Seidel; `first` starts from x = 0 (the other colour unread).
+// A colour's cells read only the other colour's: rows in any order give the same bits.
 template <bool Y>
 void half_sweep(const Stencil& st, Int3 n, const double* b, const double* inv, double* x,
                 int colour, bool first) {
+  const bool parallel = static_cast<long>(n[0]) * n[1] * n[2] >= kParallelMin;
+#pragma omp parallel for schedule(static) if (parallel)
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j) {
       const long row = j * st.s1 + k * st.s2;
@@ -193,21 +196,31 @@ void MultigridCg::vcycle(int l) {
     half(0, s == 0);
     half(1, false);
   }
+  // Restriction, by coarse planes: the fine planes of one coarse plane add into it alone,
+  // in increasing order (the bits of the plain loop, for any thread count).
   Level& C = store_[l + 1];
-  std::fill(C.b.begin(), C.b.end(), 0.0);
   const int* parent = L.parent.data();
-  for (int k = 0; k < L.n[2]; ++k)
-    for (int j = 0; j < L.n[1]; ++j) {
-      const long row = j * st.s1 + k * st.s2;
-      for (int i = (j + k) & 1; i < L.n[0]; i += 2) {
-        const long p = row + i;
-        const double nb = Y ? st.neighbours<true>(x, p) : st.neighbours<false>(x, p);
-        C.b[parent[p]] += b[p] - L.diag[p] * x[p] + nb;
+  const bool parallel = static_cast<long>(L.cells) >= kParallelMin;
+  const int per_plane = L.coarsen[2] ? 2 : 1;
+  const long coarse_plane = static_cast<long>(C.n[0]) * C.n[1];
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int K = 0; K < C.n[2]; ++K) {
+    std::fill(C.b.begin() + K * coarse_plane, C.b.begin() + (K + 1) * coarse_plane, 0.0);
+    for (int k = per_plane * K; k < std::min(per_plane * (K + 1), L.n[2]); ++k)
+      for (int j = 0; j < L.n[1]; ++j) {
+        const long row = j * st.s1 + k * st.s2;
+        for (int i = (j + k) & 1; i < L.n[0]; i += 2) {
+          const long p = row + i;
+          const double nb = Y ? st.neighbours<true>(x, p) : st.neighbours<false>(x, p);
+          C.b[parent[p]] += b[p] - L.diag[p] * x[p] + nb;
+        }
       }
-    }
+  }
   vcycle(l + 1);
   const double* xc = C.x();
-  for (std::size_t p = 0; p < L.cells; ++p) x[p] += xc[parent[p]];
+  const long cells = static_cast<long>(L.cells);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (long p = 0; p < cells; ++p) x[p] += xc[parent[p]];
   for (int s = 0; s < sweeps; ++s) {
     half(1, false);
     half(0, false);
@@ -216,7 +229,7 @@ void MultigridCg::vcycle(int l) {
 
 // Preconditioned CG until sum |b - A x| <= tolerance. The residual lives in level 0's b (the
 // V-cycle's input), the preconditioned residual in level 0's x. Every sum runs in one fixed
-// order: the same result for any thread count.
+// order (parallel.hpp): the same result for any thread count.
 SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, double tolerance,
                               int max_iterations) {
   Level& f = store_[0];
@@ -234,33 +247,32 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
   double* z = f.x();
   double* x = xv.data();
   const double* b = bv.data();
+  const bool parallel = n >= kParallelMin;
+  double* q = q_.data();
   std::copy(x, x + n, pp);
-  apply(pp, q_.data());
-  double norm1 = 0;
-  for (long p = 0; p < n; ++p) {
-    r[p] = b[p] - q_[p];
-    norm1 += std::abs(r[p]);
-  }
+  apply(pp, q);
+  double norm1 = fixed_order_sum(n, parallel, [&](long p) {
+    r[p] = b[p] - q[p];
+    return std::abs(r[p]);
+  });
   if (norm1 <= tolerance) return {0, true};
   vcycle(0);
-  double rz = 0;
-  for (long p = 0; p < n; ++p) {
+  double rz = fixed_order_sum(n, parallel, [&](long p) {
     pp[p] = z[p];
-    rz += r[p] * z[p];
-  }
+    return r[p] * z[p];
+  });
   for (int it = 1; it <= max_iterations; ++it) {
-    const double alpha = rz / apply(pp, q_.data());
-    norm1 = 0;
-    for (long p = 0; p < n; ++p) {
+    const double alpha = rz / apply(pp, q);
+    norm1 = fixed_order_sum(n, parallel, [&](long p) {
       x[p] += alpha * pp[p];
-      r[p] -= alpha * q_[p];
-      norm1 += std::abs(r[p]);
-    }
+      r[p] -= alpha * q[p];
+      return std::abs(r[p]);
+    });
     if (norm1 <= tolerance) return {it, true};
     vcycle(0);
-    double rz_new = 0;
-    for (long p = 0; p < n; ++p) rz_new += r[p] * z[p];
+    const double rz_new = fixed_order_sum(n, parallel, [&](long p) { return r[p] * z[p]; });
     const double beta = rz_new / rz;
+#pragma omp parallel for schedule(static) if (parallel)
     for (long p = 0; p < n; ++p) pp[p] = z[p] + beta * pp[p];
     rz = rz_new;
   }

@@ -169,25 +169,44 @@ void GasSolver::Impl::set_boundary_velocities(double t) {
     }
 }
 
+// The mean of the two cells beside each face, a row of faces along x at a time; a boundary
+// face takes its inside cell twice.
 void GasSolver::Impl::interpolate_to_faces() {
   const Int3 n = grid.counts();
   const std::array<long, 3> cs{1, n[0], static_cast<long>(n[0]) * n[1]};
+  const double* eps = s.porosity.data();
+  const double* rho = s.density.data();
   for (int a = 0; a < 3; ++a) {
     const Int3 fd = grid.face_dims(a);
-    const long nf = static_cast<long>(grid.faces(a));
-#pragma omp parallel for schedule(static) if (nf > kParallelMin)
-    for (long k = 0; k < fd[2]; ++k)
-      for (int j = 0; j < fd[1]; ++j)
-        for (int i = 0; i < fd[0]; ++i) {
-          const long f = i + static_cast<long>(fd[0]) * (j + static_cast<long>(fd[1]) * k);
-          const Int3 P{i, j, static_cast<int>(k)};
-          // The cells beside the face; a boundary face takes its inside cell twice.
-          const long c1 = std::min(P[0], n[0] - 1) + cs[1] * std::min(P[1], n[1] - 1) +
-                          cs[2] * std::min(P[2], n[2] - 1);
-          const long c0 = P[a] == 0 ? c1 : P[a] == n[a] ? c1 : c1 - cs[a];
-          eps_face[a][f] = 0.5 * (s.porosity[c0] + s.porosity[c1]);
-          rho_face[a][f] = 0.5 * (s.density[c0] + s.density[c1]);
+    const long rows = static_cast<long>(fd[1]) * fd[2];
+    double* ef = eps_face[a].data();
+    double* rf = rho_face[a].data();
+#pragma omp parallel for schedule(static) if (static_cast <long>(grid.faces(a)) > kParallelMin)
+    for (long row = 0; row < rows; ++row) {
+      const int j = static_cast<int>(row % fd[1]), k = static_cast<int>(row / fd[1]);
+      const long f0 = row * fd[0];
+      // The cells below and above the row's faces along a (clamped into the grid).
+      const Int3 hi{0, std::min(j, n[1] - 1), std::min(k, n[2] - 1)};
+      const long c1 = cs[1] * hi[1] + cs[2] * hi[2];
+      const int pa = a == 1 ? j : k;  // the row's coordinate along a (for a = 1, 2)
+      const long c0 = a == 0 || pa == 0 || pa == n[a] ? c1 : c1 - cs[a];
+      if (a == 0) {
+        ef[f0] = 0.5 * (eps[c1] + eps[c1]);
+        rf[f0] = 0.5 * (rho[c1] + rho[c1]);
+        for (int i = 1; i < n[0]; ++i) {
+          ef[f0 + i] = 0.5 * (eps[c1 + i - 1] + eps[c1 + i]);
+          rf[f0 + i] = 0.5 * (rho[c1 + i - 1] + rho[c1 + i]);
         }
+        const long last = c1 + n[0] - 1;
+        ef[f0 + n[0]] = 0.5 * (eps[last] + eps[last]);
+        rf[f0 + n[0]] = 0.5 * (rho[last] + rho[last]);
+      } else {
+        for (int i = 0; i < fd[0]; ++i) {
+          ef[f0 + i] = 0.5 * (eps[c0 + i] + eps[c1 + i]);
+          rf[f0 + i] = 0.5 * (rho[c0 + i] + rho[c1 + i]);
+        }
+      }
+    }
   }
 }
 
@@ -332,9 +351,11 @@ StepReport GasSolver::step(const GasSources& sources) {
   rep.timings.other += seconds_since(t0);
 
   // The predictors of all axes are assembled from the same old velocities (the explicit
-  // cross terms use u^n of the other axes), then solved.
+  // cross terms use u^n of the other axes; each assembly shares its rows between the
+  // threads), then solved one axis per thread.
   t0 = Clock::now();
-  for_each_momentum_axis(m.has_unknowns, [&](int a) { m.assemble_momentum(a, sources); });
+  for (int a = 0; a < 3; ++a)
+    if (m.has_unknowns[a]) m.assemble_momentum(a, sources);
   rep.timings.momentum_assembly += seconds_since(t0);
   t0 = Clock::now();
   for_each_momentum_axis(m.has_unknowns,

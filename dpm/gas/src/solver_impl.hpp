@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 
+#include "parallel.hpp"
 #include "pressure_solvers.hpp"
 #include "sfb/dpm/gas/solver.hpp"
 #include "stencil_matrix.hpp"
@@ -19,9 +20,7 @@ inline bool is_unknown(FaceKind k) {
   return k == FaceKind::interior || k == FaceKind::outlet;
 }
 
-// Loops shorter than this run on one thread: below it OpenMP's start-up costs more than it
-// saves (bench/bench_gas.cpp), and far more on a machine with more threads than free cores.
-inline constexpr long kParallelMin = 40000;
+using detail::kParallelMin;
 
 // Symmetric Gauss-Seidel sweeps of a momentum predictor before BiCGSTAB takes over.
 inline constexpr int kGaussSeidelSweeps = 30;
