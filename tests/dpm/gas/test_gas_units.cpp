@@ -189,20 +189,28 @@ TEST(GasOutput, FieldsAndProbesFollowTheSchema) {
 
 #ifdef _OPENMP
 TEST(GasSolver, SameResultWithOneAndTwoThreads) {
-  // The small grid runs every loop on one thread; the tall one (44,000 cells) is above the
-  // threshold where the assembly loops go parallel (solver_impl.hpp kParallelMin).
-  auto run = [](int threads, const StaggeredGrid& g, int steps) {
+  // The momentum axes run one per thread on every grid; loops from 4,000 entries
+  // (parallel.hpp kParallelMin) share their rows, the multigrid's finest level and the CG
+  // sums (in fixed blocks) included: the small pseudo-2D grid is below that, the tall one
+  // (44,000 cells) and the 3-D one (6,600 cells, y couplings) above.
+  auto run = [](int threads, const StaggeredGrid& g, bool pseudo_2d, int steps) {
     omp_set_num_threads(threads);
-    GasSolver gas(g, test::spout_bed(65, 1.5, 0.015, true), test::air(true));
+    GasSolver gas(g, test::spout_bed(65, 1.5, g.extent(1), pseudo_2d), test::air(true));
     const GasSources src = GasSources::empty(g);
     for (int n = 0; n < steps; ++n) gas.step(src);
     return gas.state();
   };
   const int before = omp_get_max_threads();
-  for (const auto& [grid, steps] :
-       {std::pair{StaggeredGrid({15, 1, 30}, {0.01, 0.015, 0.01}), 20},
-        std::pair{StaggeredGrid({40, 1, 1100}, {0.00375, 0.015, 0.005}), 3}}) {
-    const GasState one = run(1, grid, steps), two = run(2, grid, steps);
+  struct Case {
+    StaggeredGrid grid;
+    bool pseudo_2d;
+    int steps;
+  };
+  for (const Case& c : {Case{StaggeredGrid({15, 1, 30}, {0.01, 0.015, 0.01}), true, 20},
+                        Case{StaggeredGrid({40, 1, 1100}, {0.00375, 0.015, 0.005}), true, 3},
+                        Case{StaggeredGrid({15, 11, 40}, {0.01, 0.01, 0.01}), false, 10}}) {
+    const GasState one = run(1, c.grid, c.pseudo_2d, c.steps);
+    const GasState two = run(2, c.grid, c.pseudo_2d, c.steps);
     EXPECT_EQ(one.pressure, two.pressure);
     for (int a = 0; a < 3; ++a) EXPECT_EQ(one.velocity[a], two.velocity[a]);
   }
