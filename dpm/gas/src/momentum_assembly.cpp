@@ -99,7 +99,7 @@ class MomentumAssembly {
   // div u; the implicit part supplies the other mu du_A/dx_A.
   void normal_stress() {
     const double lambda_eff = m_.gas.bulk_viscosity - 2.0 / 3.0 * mu_;
-    std::vector<double>& sigma = m_.normal_stress[A];
+    std::vector<double>& sigma = m_.normal_stress;
     sigma.resize(g_.cells());
 #pragma omp parallel for schedule(static) if (static_cast <long>(g_.cells()) > kParallelMin)
     for (int k = 0; k < n_[2]; ++k)
@@ -255,7 +255,7 @@ class MomentumAssembly {
   // The explicit normal stress, then the row into the matrix.
   void finish(Row& r) {
     const bool normal = !r.outlet && mu_ > 0;
-    const double* sigma = m_.normal_stress[A].data();
+    const double* sigma = m_.normal_stress.data();
     double* ac = m_.a_c[A].data() + r.f0;
     for (int i = r.i0; i < r.i1; ++i) {
       const long f = r.f0 + i, clo = r.clo0 + i, chi = clo + r.dchi;

@@ -54,8 +54,7 @@ struct GasSolver::Impl {
   std::array<std::vector<double>, 3> eps_face, rho_face, erho_face_old, a_c, coef;
   std::array<Eigen::VectorXd, 3> sweep_residual;
   std::vector<double> step_pressure;  // p^n, at the start of the step
-  // Explicit normal stress per cell, per axis (each assembly's own).
-  std::array<std::vector<double>, 3> normal_stress;
+  std::vector<double> normal_stress;  // explicit normal stress per cell (momentum assembly)
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
   std::array<MomentumKrylov, 3> momentum_solver;
