@@ -5,7 +5,7 @@
 //   bench_hard crossover  [sim_time=2e-3]   CPU time per simulated second, hard vs soft
 //                                           (k_n = 1e4 N/m, thesis materials) at 0.01..3 m/s
 //   bench_hard bed                          the same for a 1000-sphere bed at rest (gravity)
-//   bench_hard skin PHI SKIN_IN_D...        throughput against the neighbourhood skin
+//   bench_hard skin PHI SKIN_IN_D...        throughput against the skin (cells 1 d + skin wide)
 //   bench_hard size PHI N...                throughput against the number of spheres
 // Run with OMP_NUM_THREADS=1; CPU time (std::clock) is printed besides wall time because the
 // machine may be shared.
@@ -60,7 +60,7 @@ Gas equilibrated(double phi, double rms) {
 struct HardRun {
   double cpu = 0, wall = 0, sim = 0;
   HardSphereCounters c;
-  double skin = 0;
+  double cell_width = 0;       // m
   std::size_t bytes = 0;       // per particle
   std::uint64_t checksum = 0;  // of the final positions
 };
@@ -84,10 +84,10 @@ HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collis
   r.c = solver.counters();
   r.c.collisions -= c0.collisions;
   r.c.wall_collisions -= c0.wall_collisions;
-  r.c.neighborhood_moves -= c0.neighborhood_moves;
+  r.c.cell_crossings -= c0.cell_crossings;
   r.c.predictions -= c0.predictions;
   r.c.elastic_collisions -= c0.elastic_collisions;
-  r.skin = solver.skin();
+  r.cell_width = solver.cell_width();
   r.bytes = solver.bytes_per_particle();
   r.checksum = sfb::bench::checksum(g.p);
   return r;
@@ -95,15 +95,15 @@ HardRun run_hard(Gas g, const ContactTable& t, double skin, std::uint64_t collis
 
 void print_hard(const char* what, double phi, const HardRun& r) {
   const double coll = static_cast<double>(r.c.collisions);
-  const double events = coll + static_cast<double>(r.c.wall_collisions + r.c.neighborhood_moves);
+  const double events = coll + static_cast<double>(r.c.wall_collisions + r.c.cell_crossings);
   std::printf(
       "%-8s phi %.2f: %.3g collisions in %.3g s simulated, cpu %.2f s (wall %.2f s): "
       "%.3g collisions/s cpu (%.3g wall), %.3g events/s cpu; %.3g wall collisions, "
-      "%.3g neighbourhood moves, %.1f predictions per collision, skin %.3g d, %zu bytes per "
+      "%.3g cell crossings, %.1f predictions per collision, cells %.3g d, %zu bytes per "
       "particle; %.3g cpu s per simulated s; state %016llx\n",
       what, phi, coll, r.sim, r.cpu, r.wall, coll / r.cpu, coll / r.wall, events / r.cpu,
-      static_cast<double>(r.c.wall_collisions), static_cast<double>(r.c.neighborhood_moves),
-      static_cast<double>(r.c.predictions) / coll, r.skin / (2 * kGasRadius), r.bytes,
+      static_cast<double>(r.c.wall_collisions), static_cast<double>(r.c.cell_crossings),
+      static_cast<double>(r.c.predictions) / coll, r.cell_width / (2 * kGasRadius), r.bytes,
       r.cpu / r.sim, static_cast<unsigned long long>(r.checksum));
 }
 

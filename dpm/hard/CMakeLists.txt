@@ -1,7 +1,7 @@
 # sfb::dpm_hard: event-driven hard-sphere collisions (thesis 3.3.1, 3.5.1)
 add_library(sfb_dpm_hard
   src/event_queue.cpp
-  src/hard_neighborhoods.cpp
+  src/hard_cells.cpp
   src/hard_sphere.cpp
   src/hard_diagnostics.cpp
   src/earliest_partner_collision.cpp

@@ -40,7 +40,10 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
   const auto ia = static_cast<std::size_t>(a);
   const Vec3 xa = position_now(a);
   const double ra = f_[ia].r;
-  for (const std::int32_t* k = nbh_.begin(a); k != nbh_.end(a); ++k) {
+  std::int32_t count = 0;
+  const std::int32_t* const around = cells_.around(a, count);
+  for (const std::int32_t* k = around; k != around + count; ++k) {
+    if (*k == a) continue;
     const Vec3 xb = position_now(*k);
     const double rb = f_[static_cast<std::size_t>(*k)].r;
     const double o = (ra + rb - norm(xa - xb)) / std::min(ra, rb);
@@ -59,16 +62,20 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
                        " of its radius at " + point(xa) + " m");
 }
 
+// On cells of its own, placed where the particles are now.
 double HardSphereSolver::worst_overlap() const {
   double worst = 0;
+  CellLists cells;
+  cells.build(p_.position, box_, min_cell_width());
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const Vec3 x = p_.position[i];
     const double r = p_.radius[i];
     worst = std::max(worst, wall_overlap(box_, x, r).first);
-    if (!ready_) continue;
-    for (const std::int32_t* k = nbh_.begin(static_cast<std::int32_t>(i));
-         k != nbh_.end(static_cast<std::int32_t>(i)); ++k) {
+    std::int32_t count = 0;
+    const std::int32_t* const around = cells.around(static_cast<std::int32_t>(i), count);
+    for (const std::int32_t* k = around; k != around + count; ++k) {
       const auto j = static_cast<std::size_t>(*k);
+      if (j == i) continue;
       worst = std::max(worst,
                        (r + p_.radius[j] - norm(x - p_.position[j])) / std::min(r, p_.radius[j]));
     }

@@ -11,20 +11,27 @@
 namespace sfb::dpm {
 namespace {
 
-// Event::with codes besides a partner slot (>= 0): walls -1..-6, then these.
-constexpr std::int32_t kLeaveNeighborhood = -7, kNoEvent = -8;
+// Event::with codes besides a partner slot (>= 0): walls -1..-6, the faces of the particle's
+// cell -7..-12 (2 axis + up, as for walls), then no event.
+constexpr std::int32_t kNoEvent = -13;
 constexpr std::int32_t wall_code(int wall) {
   return -1 - wall;
 }
+constexpr std::int32_t face_code(int face) {
+  return -7 - face;
+}
+
+// The cells are wider than the largest diameter by this fraction: a particle's position may
+// stray from its cell by round-off (~1e-16 of the box), far less.
+constexpr double kCellMargin = 1e-9;
 
 // The TC safeguard's collision: elastic and frictionless.
 constexpr ContactMaterial kElastic{1.0, 0.0, 0.0};
 
-// All neighbourhoods are placed anew, with the particles re-sorted by cell, at the start of a
-// flow step once the particles have left their neighbourhoods this many times each since the
-// last time: one sorted pass over all is cheaper than many single moves, and keeps the partners'
-// data close in memory.
-constexpr double kMovesPerRebuild = 4;
+// The particles are re-sorted by cell at the start of a flow step once they have changed cells
+// this many times each since the last sort, which keeps the data of a cell's neighbours close
+// in memory.
+constexpr double kCrossingsPerSort = 4;
 
 // Moving every particle to the end of each flow step rounds its position each time, the same
 // way step after step, while a prediction made many steps ago assumed the exact straight line:
@@ -85,7 +92,6 @@ HardSphereSolver::HardSphereSolver(ParticleState& particles, const BoxWalls& box
     if (!box_.contains(p_.position[i]))
       throw InputError("", "particle " + std::to_string(p_.id[i]), "starts outside the box");
   }
-  choose_skin();
   check_start();
   set_gravity_forces();
 }
@@ -107,12 +113,14 @@ void HardSphereSolver::check_start() const {
                              fmt("%.3g", 100 * (r - gap) / r) + " % of its radius");
     }
   }
-  Neighborhoods touching;  // skin 0: lists exactly the overlapping pairs
-  touching.build(p_.position, p_.radius, box_, 0.0);
+  CellLists cells;
+  cells.build(p_.position, box_, min_cell_width());
   for (std::size_t i = 0; i < n; ++i) {
-    for (const std::int32_t* k = touching.begin(static_cast<std::int32_t>(i));
-         k != touching.end(static_cast<std::int32_t>(i)); ++k) {
+    std::int32_t count = 0;
+    const std::int32_t* around = cells.around(static_cast<std::int32_t>(i), count);
+    for (const std::int32_t* k = around; k != around + count; ++k) {
       const auto j = static_cast<std::size_t>(*k);
+      if (j <= i) continue;
       const double small = std::min(p_.radius[i], p_.radius[j]);
       const double o = p_.radius[i] + p_.radius[j] - norm(p_.position[i] - p_.position[j]);
       if (o > kOverlapTolerance * small)
@@ -127,8 +135,8 @@ void HardSphereSolver::check_start() const {
 
 std::string HardSphereSolver::describe() const {
   return "hard spheres: " + std::to_string(p_.size()) +
-         " particles, event driven (thesis 3.5.1), neighbourhood skin " + fmt("%.3g", skin_) +
-         " m (" + fmt("%.3g", skin_ / std::max(2 * r_max_, 1e-300)) + " d)" +
+         " particles, event driven (thesis 3.5.1), search cells >= " +
+         fmt("%.3g", min_cell_width()) + " m wide (skin " + fmt("%.3g", settings_.skin) + " m)" +
          ", TC safeguard tc = " + fmt("%.3g", settings_.tc) + " s, event budget " +
          fmt("%.3g", settings_.collisions_per_particle) + " collisions per particle per flow step";
 }
@@ -137,20 +145,24 @@ void HardSphereSolver::set_gravity_forces() {
   for (std::size_t i = 0; i < p_.size(); ++i) p_.external_force[i] = p_.mass[i] * settings_.gravity;
 }
 
-// Sorts the particles by cell, builds the neighbourhoods and sizes every per-particle array.
-// The settings' skin, or kDefaultSkin diameters of the largest sphere (1 mm without spheres).
-void HardSphereSolver::choose_skin() {
-  r_max_ = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) r_max_ = std::max(r_max_, p_.radius[i]);
-  skin_ = settings_.skin > 0 ? settings_.skin : r_max_ > 0 ? kDefaultSkin * 2 * r_max_ : 1e-3;
+// The largest diameter with its margin, plus the skin (1 mm without spheres).
+double HardSphereSolver::min_cell_width() const {
+  double r_max = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) r_max = std::max(r_max, p_.radius[i]);
+  return r_max > 0 ? 2 * r_max * (1 + kCellMargin) + settings_.skin : 1e-3;
 }
 
+double HardSphereSolver::cell_width() const {
+  const Vec3 w = cells_.grid().width;
+  return std::min({w.x, w.y, w.z});
+}
+
+// Sorts the particles by cell, builds the cells and sizes every per-particle array.
 void HardSphereSolver::setup() {
   const std::size_t n = p_.size();
-  choose_skin();
-  const double r_max = r_max_;
-  // Sort by cell of the neighbourhood grid (x slowest), keeping each cell's order.
-  const CellGrid grid = CellGrid::cover(box_, 2 * r_max + skin_, n);
+  const double width = min_cell_width();
+  // Sort by cell (x slowest), keeping each cell's order.
+  const CellGrid grid = CellGrid::cover(box_, width, n);
   std::vector<std::int32_t> key(n);
   for (std::size_t i = 0; i < n; ++i) key[i] = grid.cell_of(p_.position[i]);
   std::vector<std::int32_t> start(grid.cells() + 1, 0);
@@ -167,7 +179,7 @@ void HardSphereSolver::setup() {
 
   f_.resize(n);
   for (std::size_t i = 0; i < n; ++i) f_[i] = {p_.position[i], 0.0, p_.velocity[i], p_.radius[i]};
-  nbh_.build(p_.position, p_.radius, box_, skin_);
+  cells_.build(p_.position, box_, width);
   event_.assign(n, {INFINITY, kNoEvent, 0, 0});
   body_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -176,15 +188,15 @@ void HardSphereSolver::setup() {
   omega_backup_.clear();
 
   queue_.reset(n);
-  moves_at_setup_ = counters_.neighborhood_moves;
+  crossings_at_setup_ = counters_.cell_crossings;
   ready_ = true;
   predictions_valid_ = false;
 }
 
 // Takes the caller's particle state at the start of a flow step: a full setup on the first
 // step, after particles were added, removed, resized or changed mass or species, and when many have
-// left their neighbourhoods since the last setup (kMovesPerRebuild); otherwise only the particles
-// the caller moved get a new neighbourhood, and any change of a position or velocity means new
+// changed cells since the last setup (kCrossingsPerSort); otherwise only the particles the caller
+// moved join the cells they are in now, and any change of a position or velocity means new
 // predictions.
 bool HardSphereSolver::take_state() {
   const std::size_t n = p_.size();
@@ -197,8 +209,8 @@ bool HardSphereSolver::take_state() {
       report_bad_particle(i, x, v, "has a species out of range");
   };
   bool rebuild = !ready_ || f_.size() != n ||
-                 static_cast<double>(counters_.neighborhood_moves - moves_at_setup_) >
-                     kMovesPerRebuild * static_cast<double>(n);
+                 static_cast<double>(counters_.cell_crossings - crossings_at_setup_) >
+                     kCrossingsPerSort * static_cast<double>(n);
   std::size_t first = n;  // the first particle the caller changed since the last step
   if (!rebuild) {
     const std::size_t k = first_changed();
@@ -221,7 +233,7 @@ bool HardSphereSolver::take_state() {
     f_[i].v = p_.velocity[i];
     if (moved) {
       f_[i].x = p_.position[i];
-      nbh_.move(static_cast<std::int32_t>(i), f_[i].x);
+      cells_.move(static_cast<std::int32_t>(i), f_[i].x);
       moved_by_caller.push_back(static_cast<std::int32_t>(i));
     }
   }
@@ -263,46 +275,42 @@ std::size_t HardSphereSolver::first_changed() const {
   return n;
 }
 
-// Particle i's next event from now: the earliest of its walls, its neighbourhood boundary and
-// its partners (eq. 3.55).
+// Particle i's next event from now: the earliest of the face of its cell ahead on each axis
+// (or, where its cell is the last one, the wall there), and its partners (eq. 3.55). A wall lies
+// beyond the contact with the face of an inner cell, so only the last cells look at walls.
 void HardSphereSolver::predict(std::int32_t i) {
-  const std::int32_t* const first = nbh_.begin(i);
-  const std::int32_t* const end = nbh_.end(i);
   const Flight a = f_[i];
   const Vec3 x = a.x + (now_ - a.t) * a.v;
   double best = INFINITY;
   std::int32_t with = kNoEvent;
-  for (int axis = 0; axis < 3; ++axis) {  // the wall ahead on each axis
+  const CellGrid& grid = cells_.grid();
+  for (int axis = 0; axis < 3; ++axis) {
     const double v = a.v[axis];
     if (v == 0) continue;
-    const int wall = 2 * axis + (v > 0 ? 1 : 0);
-    if (!box_.walls[static_cast<std::size_t>(wall)].present) continue;
-    const double gap = v > 0 ? box_.upper[axis] - a.r - x[axis] : x[axis] - a.r - box_.lower[axis];
-    const double s = gap > 0 ? gap / std::abs(v) : 0;  // touching or beyond: now
-    if (s < best) {
-      best = s;
-      with = wall_code(wall);
-    }
-  }
-  const double vv = norm2(a.v);
-  if (vv > 0) {  // leaving the neighbourhood ball: |x + v s - c| = skin / 2
-    const Vec3 d = x - nbh_.centre(i);
-    const double h = 0.5 * nbh_.skin();
-    const double b = dot(d, a.v), c = norm2(d) - h * h;
-    double s = 0;
-    if (c < 0) {
-      const double q = std::sqrt(b * b - vv * c);
-      s = b > 0 ? -c / (b + q) : (q - b) / vv;  // the positive root, without cancellation
+    const int up = v > 0, k = cells_.index(i, axis);
+    double s;
+    std::int32_t code;
+    if (up ? k + 1 < grid.n[axis] : k > 0) {  // the face ahead, to the next cell
+      s = std::max((cells_.face(axis, k + up) - x[axis]) / v, 0.0);  // on it or past: now
+      code = face_code(2 * axis + up);
+    } else {  // the wall ahead
+      const int wall = 2 * axis + up;
+      if (!box_.walls[static_cast<std::size_t>(wall)].present) continue;
+      const double gap = up ? box_.upper[axis] - a.r - x[axis] : x[axis] - a.r - box_.lower[axis];
+      s = gap > 0 ? gap / std::abs(v) : 0;  // touching or beyond: now
+      code = wall_code(wall);
     }
     if (s < best) {
       best = s;
-      with = kLeaveNeighborhood;
+      with = code;
     }
   }
-  const PartnerCollision partner = earliest_partner_collision(
-      {x, now_, a.v, a.r}, i, f_.data(), first, static_cast<std::int32_t>(end - first), now_, best);
+  std::int32_t count = 0;
+  const std::int32_t* const first = cells_.around(i, count);
+  const PartnerCollision partner =
+      earliest_partner_collision({x, now_, a.v, a.r}, i, f_.data(), first, count, now_, best);
   if (partner.with >= 0) best = partner.s, with = partner.with;
-  counters_.predictions += static_cast<std::uint64_t>(end - first);
+  counters_.predictions += static_cast<std::uint64_t>(count - 1);  // i is among them
   const auto ui = static_cast<std::size_t>(i);
   event_[ui] = {now_ + best, with, with >= 0 ? body_[static_cast<std::size_t>(with)].version : 0,
                 counters_.flow_steps};
@@ -421,13 +429,11 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
   predict(a);
 }
 
-// The particle's course is unchanged, so every other prediction stays true; only its own list
-// changes, and a former partner that expected to meet it (possible only through round-off)
-// predicts again.
-void HardSphereSolver::leave_neighborhood(std::int32_t a) {
-  ++counters_.neighborhood_moves;
-  for (const std::int32_t j : nbh_.move(a, position_now(a)))
-    if (event_[static_cast<std::size_t>(j)].with == a) predict(j);
+// The particle's course is unchanged, so every other prediction stays true; it joins the cell
+// beyond and looks for partners among the cells around that one.
+void HardSphereSolver::cross_cell(std::int32_t a, int face) {
+  ++counters_.cell_crossings;
+  cells_.cross(a, face);
   predict(a);
 }
 
@@ -459,8 +465,8 @@ void HardSphereSolver::advance(double duration) {
         predict(a);
       } else if (with >= 0) {
         collide_pair(a, with);
-      } else if (with == kLeaveNeighborhood) {
-        leave_neighborhood(a);
+      } else if (with <= face_code(0)) {
+        cross_cell(a, face_code(0) - with);
       } else {
         collide_wall(a, -1 - with);
       }
@@ -542,7 +548,7 @@ double HardSphereSolver::kinetic_energy() const {
 std::size_t HardSphereSolver::bytes_per_particle() const {
   if (p_.size() == 0) return 0;
   return ParticleState::bytes_per_particle() + sizeof(Flight) + sizeof(Event) + sizeof(Body) +
-         2 * 16 + nbh_.bytes() / p_.size();
+         2 * 16 + cells_.bytes() / p_.size();
 }
 
 }  // namespace sfb::dpm

@@ -47,7 +47,7 @@ TEST(ElasticGas, ConservesEnergyAndMomentumWithoutOverlapOver1e6Collisions) {
   for (const Vec3& w : gas.p.omega) spin = std::max(spin, kGasRadius * norm(w));
   EXPECT_LT(spin, 1e-12);
   EXPECT_GT(c.wall_collisions, 0u);
-  EXPECT_GT(c.neighborhood_moves, 0u);
+  EXPECT_GT(c.cell_crossings, 0u);
 }
 
 // The same closed box with everything the search must get right at once: three sizes

@@ -214,7 +214,7 @@ TEST(Guards, EmptyStateThenParticlesInserted) {
   p.add(0, {0.01, 0.01, 0.05}, {0, 0, 1}, kGasRadius, 0, kGasDensity);
   p.add(1, {0.01, 0.01, 0.06}, {0, 0, -1}, kGasRadius, 0, kGasDensity);
   for (int k = 0; k < 100; ++k) solver.advance(kStep);  // no gravity: added after it was set
-  EXPECT_NEAR(solver.skin(), 2 * kGasRadius, 1e-15);    // chosen when spheres arrived
+  EXPECT_GE(solver.cell_width(), 2 * kGasRadius);       // chosen when spheres arrived
   EXPECT_EQ(solver.counters().collisions, 1u);
   EXPECT_LT(worst_pair_overlap(p, tall_box()), kOverlapTolerance);
 }

@@ -6,8 +6,8 @@
 // thesis's accelerations applied at flow-step boundaries, split so that free flight under a
 // constant force is exact (docs/hard-sphere.md compares this with one full kick).
 //
-// The search (3.5.1): every particle has one next event — a collision with a partner from its
-// neighbour list (3.55), with a wall, or leaving its neighbourhood (hard_neighborhoods.hpp) — in
+// The search (3.5.1): every particle has one next event — a collision with a partner from the
+// cells around its own (3.55), with a wall, or reaching a face of its cell (hard_cells.hpp) — in
 // an event queue (event_queue.hpp). Particles are moved lazily: each keeps the time it was last
 // moved to, and only the particles of an event are moved. After an event only the affected
 // predictions are redone: its particles' own at once, and those of the particles that had one of
@@ -35,17 +35,18 @@
 #include "sfb/dpm/collision_model.hpp"
 #include "sfb/dpm/contact_table.hpp"
 #include "sfb/dpm/event_queue.hpp"
+#include "sfb/dpm/hard_cells.hpp"
 #include "sfb/dpm/hard_flight.hpp"
-#include "sfb/dpm/hard_neighborhoods.hpp"
 #include "sfb/dpm/particle_state.hpp"
 
 namespace sfb::dpm {
 
 struct HardSphereSettings {
   Vec3 gravity{0, 0, -9.81};
-  // Neighbourhood skin, m: partners are listed within r_a + r_b + skin (eq. 3.54 has
-  // r_a + r_max + 2 v_max dt_flow). 0: kDefaultSkin times the largest diameter, the fastest
-  // choice measured for gases at solids fractions 0.05-0.3 (docs/accuracy-vs-cost.md).
+  // Skin, m: the cells of the partner search are at least the largest diameter plus this wide
+  // (eq. 3.54 lists partners within r_a + r_max + 2 v_max dt_flow). A cost parameter only:
+  // wider cells mean more partners per prediction and fewer cell changes
+  // (docs/accuracy-vs-cost.md).
   double skin = 0;
   // TC-model time, s: a particle's collision less than tc after its previous one is elastic
   // and frictionless. 0 switches the safeguard off.
@@ -59,7 +60,6 @@ struct HardSphereSettings {
   bool check_overlaps = false;
 };
 
-inline constexpr double kDefaultSkin = 1.0;         // of the largest diameter
 inline constexpr double kOverlapTolerance = 1e-10;  // of the smaller radius: round-off
 
 struct HardSphereCounters {
@@ -68,10 +68,10 @@ struct HardSphereCounters {
   std::uint64_t wall_collisions = 0;     // particle-wall
   std::uint64_t elastic_collisions = 0;  // of both kinds, made elastic by the TC safeguard
   std::uint64_t sticking_collisions = 0;
-  std::uint64_t neighborhood_moves = 0;  // particles that left their neighbourhood
-  std::uint64_t predictions = 0;         // pair collision times evaluated (3.55)
-  std::uint64_t stale_events = 0;        // predictions found outdated when their turn came
-  std::uint64_t full_predictions = 0;    // flow steps that had to predict every particle anew
+  std::uint64_t cell_crossings = 0;    // particles that went into another cell
+  std::uint64_t predictions = 0;       // pair collision times evaluated (3.55)
+  std::uint64_t stale_events = 0;      // predictions found outdated when their turn came
+  std::uint64_t full_predictions = 0;  // flow steps that had to predict every particle anew
 };
 
 // One collision, for observers (tests, diagnostics).
@@ -102,7 +102,7 @@ class HardSphereSolver final : public ParticleCollisions {
 
   const HardSphereCounters& counters() const { return counters_; }
   Vec3 wall_impulse() const { return wall_impulse_; }  // total given by the walls, N s
-  double skin() const { return skin_; }                // m
+  double cell_width() const;                           // m, the narrowest of the search's cells
   // The largest overlap of any listed pair or particle and wall, as a fraction of the smaller
   // radius (0 if none), in the current state.
   double worst_overlap() const;
@@ -113,7 +113,7 @@ class HardSphereSolver final : public ParticleCollisions {
 
  private:
   void check_start() const;
-  void choose_skin();
+  double min_cell_width() const;
   void setup();
   bool take_state();
   bool same_body(std::size_t i) const;
@@ -127,7 +127,7 @@ class HardSphereSolver final : public ParticleCollisions {
   }
   void collide_pair(std::int32_t a, std::int32_t b);
   void collide_wall(std::int32_t a, int wall);
-  void leave_neighborhood(std::int32_t a);
+  void cross_cell(std::int32_t a, int face);
   void touch(std::size_t i);
   void count_collision(std::int32_t a, std::int32_t b, double impact, bool elastic);
   void check_overlaps_of(std::int32_t a) const;
@@ -141,7 +141,6 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<int> species_material_;
   HardSphereSettings settings_;
   int n_species_ = 0;
-  double r_max_ = 0, skin_ = 0;
   std::vector<ContactMaterial> pair_material_;  // [species a * n_species + species b]
   std::vector<ContactMaterial> wall_material_;  // [species * 6 + wall]
 
@@ -169,11 +168,11 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<Vec3> omega_backup_;          // and their spins at its start
   std::uint64_t step_elastic_ = 0;
   EventQueue queue_;
-  Neighborhoods nbh_;
+  CellLists cells_;
   double now_ = 0;      // s since the start of the flow step
   double elapsed_ = 0;  // s, all flow steps so far
   bool ready_ = false, predictions_valid_ = false;
-  std::uint64_t moves_at_setup_ = 0;
+  std::uint64_t crossings_at_setup_ = 0;
   std::uint64_t step_collision_count_ = 0;
   HardSphereCounters counters_;
   Vec3 wall_impulse_{};

@@ -1,0 +1,77 @@
+#pragma once
+// The partner search of the hard-sphere solver (thesis 3.5.1), by cells. The thesis lists the
+// partners within r_a + r_max + 2 v_max dt_flow (3.54), which holds while no particle moves
+// faster than v_max; a collision can make one faster, and then a collision could be missed. Here
+// the box is cut into cells at least as wide as the largest diameter, and a particle's partners
+// are the members of the 27 cells around its own: spheres whose cells are farther apart cannot
+// touch. Reaching a face of its cell is an event of the search like a collision (whatever the
+// speed); the particle then joins the cell beyond and predicts anew. A particle's cell is the
+// one its events put it in, not the one its rounded position falls in, so membership never
+// flickers at a face; the cells are made wider than the diameter by a margin far above the
+// round-off between the two.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sfb/dpm/box_walls.hpp"
+#include "sfb/dpm/vec3.hpp"
+
+namespace sfb::dpm {
+
+// A grid of cells over the box, at least `min_size` wide, coarser if the box is much larger
+// than its particles (at most ~2 cells per particle). Points outside go to the nearest cell.
+struct CellGrid {
+  int n[3] = {1, 1, 1};
+  Vec3 lower, width, inv_width;
+  static CellGrid cover(const BoxWalls& box, double min_size, std::size_t particles);
+  std::size_t cells() const { return static_cast<std::size_t>(n[0]) * n[1] * n[2]; }
+  int cell(int ix, int iy, int iz) const { return (ix * n[1] + iy) * n[2] + iz; }
+  int index(Vec3 x, int axis) const;  // the cell along `axis` that x falls in
+  int cell_of(Vec3 x) const { return cell(index(x, 0), index(x, 1), index(x, 2)); }
+};
+
+class CellLists {
+ public:
+  // Cells at least `min_width` wide over `box`, particle i in the cell x[i] falls in. Fastest
+  // when the particles are sorted by that cell.
+  void build(const std::vector<Vec3>& x, const BoxWalls& box, double min_width);
+  const CellGrid& grid() const { return grid_; }
+  // Particle i's cell along `axis`.
+  int index(std::int32_t i, int axis) const {
+    return place_[static_cast<std::size_t>(i)].index[axis];
+  }
+  // The coordinate of the k-th cell face along `axis` (0: the box's lower edge).
+  double face(int axis, int k) const { return grid_.lower[axis] + k * grid_.width[axis]; }
+  // The members of the 27 cells around particle i's, i among them: [around(i), + count).
+  // Valid until the next call.
+  const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
+  // Particle i goes through face 2 axis + up of its cell into the cell beyond.
+  void cross(std::int32_t i, int face);
+  // Particle i, put at x by someone else, joins the cell x falls in.
+  void move(std::int32_t i, Vec3 x);
+  std::size_t bytes() const;
+
+ private:
+  std::int32_t* block(int cell) {
+    return blocks_.data() + static_cast<std::size_t>(cell) * stride_;
+  }
+  void link(std::int32_t i);
+  void unlink(std::int32_t i);
+  void grow();
+  void place_columns();
+
+  CellGrid grid_;
+  struct Place {
+    std::int32_t index[3];  // the cell along x, y, z
+    std::int32_t slot;      // in the cell's block
+  };
+  std::vector<Place> place_;
+  // Cell c's block: blocks_[c stride_] = members m, then the m members; room for stride_ - 1.
+  // One block more at the end, unused.
+  std::size_t stride_ = 0;
+  std::vector<std::int32_t> blocks_;
+  std::ptrdiff_t columns_[9] = {};            // see place_columns()
+  mutable std::vector<std::int32_t> around_;  // scratch of around()
+};
+
+}  // namespace sfb::dpm

@@ -1,0 +1,167 @@
+#include "sfb/dpm/hard_cells.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace sfb::dpm {
+
+CellGrid CellGrid::cover(const BoxWalls& box, double min_size, std::size_t particles) {
+  CellGrid g;
+  const Vec3 extent = box.upper - box.lower;
+  double size = std::max(min_size, 1e-6 * std::max({extent.x, extent.y, extent.z}));
+  const double max_cells = std::max<double>(2.0 * static_cast<double>(particles), 4096);
+  auto count = [&](double e) { return std::max(1, static_cast<int>(std::min(e / size, 1e6))); };
+  for (;;) {
+    for (int axis = 0; axis < 3; ++axis) g.n[axis] = count(extent[axis]);
+    if (static_cast<double>(g.n[0]) * g.n[1] * g.n[2] <= max_cells) break;
+    size *= 1.25;
+  }
+  g.lower = box.lower;
+  for (int axis = 0; axis < 3; ++axis) {
+    g.width[axis] = extent[axis] / g.n[axis];  // >= size
+    g.inv_width[axis] = g.n[axis] / extent[axis];
+  }
+  return g;
+}
+
+int CellGrid::index(Vec3 x, int axis) const {
+  return std::clamp(static_cast<int>((x[axis] - lower[axis]) * inv_width[axis]), 0, n[axis] - 1);
+}
+
+void CellLists::build(const std::vector<Vec3>& x, const BoxWalls& box, double min_width) {
+  const std::size_t n = x.size();
+  grid_ = CellGrid::cover(box, min_width, n);
+  place_.resize(n);
+  std::vector<std::int32_t> members(grid_.cells(), 0);
+  std::int32_t fullest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Place& p = place_[i];
+    for (int axis = 0; axis < 3; ++axis) p.index[axis] = grid_.index(x[i], axis);
+    const auto c = static_cast<std::size_t>(grid_.cell(p.index[0], p.index[1], p.index[2]));
+    fullest = std::max(fullest, ++members[c]);
+  }
+  // A power of two, so that around() copies a block of a size known when compiled.
+  stride_ = 4;
+  while (static_cast<std::int32_t>(stride_) - 1 < fullest + 1) stride_ *= 2;
+  blocks_.assign((grid_.cells() + 1) * stride_, 0);  // + 1: what around() reads past the last
+  around_.assign(27 * stride_, -1);
+  place_columns();
+  for (std::size_t i = 0; i < n; ++i) link(static_cast<std::int32_t>(i));
+}
+
+namespace {
+
+// The members of the cells (ix - 1 .. ix + 1, iy - 1 .. iy + 1, iz - 1 .. iz + 1) within the
+// grid, into out. A block's slots are copied whole, with the next block's count after them (one
+// copy of a size known when compiled), and the count advanced by its members: no branch on how
+// many there are.
+template <std::size_t Stride>
+std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, std::size_t stride,
+                    const std::ptrdiff_t* columns, const std::int32_t* index, std::int32_t* out) {
+  const std::size_t copy = Stride ? Stride : stride;
+  std::int32_t found = 0;
+  auto take = [&](const std::int32_t* b) __attribute__((always_inline)) {
+    std::memcpy(out + found, b + 1, copy * sizeof(std::int32_t));
+    found += b[0];
+  };
+  const std::int32_t* centre =
+      blocks + static_cast<std::size_t>(g.cell(index[0], index[1], index[2])) * stride;
+  const bool inner = index[0] > 0 && index[0] + 1 < g.n[0] && index[1] > 0 &&
+                     index[1] + 1 < g.n[1] && index[2] > 0 && index[2] + 1 < g.n[2];
+  if (inner) {  // the 9 columns of 3 blocks along z, adjacent in memory, at fixed offsets
+    for (int k = 0; k < 9; ++k) {
+      const std::int32_t* b = centre + columns[k];
+      take(b);
+      take(b + copy);
+      take(b + 2 * copy);
+    }
+    return found;
+  }
+  const int z0 = std::max(index[2] - 1, 0), z1 = std::min(index[2] + 1, g.n[2] - 1);
+  for (int cx = std::max(index[0] - 1, 0); cx <= std::min(index[0] + 1, g.n[0] - 1); ++cx)
+    for (int cy = std::max(index[1] - 1, 0); cy <= std::min(index[1] + 1, g.n[1] - 1); ++cy) {
+      const std::int32_t* b = blocks + static_cast<std::size_t>(g.cell(cx, cy, z0)) * stride;
+      for (int cz = z0; cz <= z1; ++cz, b += stride) take(b);
+    }
+  return found;
+}
+
+}  // namespace
+
+const std::int32_t* CellLists::around(std::int32_t i, std::int32_t& count) const {
+  const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
+  const std::int32_t* blocks = blocks_.data();
+  std::int32_t* out = around_.data();
+  switch (stride_) {
+    case 4:
+      count = gather<4>(grid_, blocks, stride_, columns_, index, out);
+      break;
+    case 8:
+      count = gather<8>(grid_, blocks, stride_, columns_, index, out);
+      break;
+    case 16:
+      count = gather<16>(grid_, blocks, stride_, columns_, index, out);
+      break;
+    default:
+      count = gather<0>(grid_, blocks, stride_, columns_, index, out);
+  }
+  return out;
+}
+
+// The offsets from a cell's block to the first (lowest z) blocks of the 9 columns around it.
+void CellLists::place_columns() {
+  int k = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      columns_[k++] = (static_cast<std::ptrdiff_t>(dx) * grid_.n[1] * grid_.n[2] +
+                       static_cast<std::ptrdiff_t>(dy) * grid_.n[2] - 1) *
+                      static_cast<std::ptrdiff_t>(stride_);
+}
+
+void CellLists::cross(std::int32_t i, int face) {
+  unlink(i);
+  place_[static_cast<std::size_t>(i)].index[face / 2] += face % 2 ? 1 : -1;
+  link(i);
+}
+
+void CellLists::move(std::int32_t i, Vec3 x) {
+  unlink(i);
+  for (int axis = 0; axis < 3; ++axis)
+    place_[static_cast<std::size_t>(i)].index[axis] = grid_.index(x, axis);
+  link(i);
+}
+
+void CellLists::link(std::int32_t i) {
+  Place& p = place_[static_cast<std::size_t>(i)];
+  const int c = grid_.cell(p.index[0], p.index[1], p.index[2]);
+  if (static_cast<std::size_t>(block(c)[0]) == stride_ - 1) grow();
+  std::int32_t* b = block(c);
+  p.slot = b[0]++;
+  b[1 + p.slot] = i;
+}
+
+void CellLists::unlink(std::int32_t i) {
+  const Place& p = place_[static_cast<std::size_t>(i)];
+  std::int32_t* b = block(grid_.cell(p.index[0], p.index[1], p.index[2]));
+  const std::int32_t last = b[b[0]--];  // the last member takes i's slot
+  b[1 + p.slot] = last;
+  place_[static_cast<std::size_t>(last)].slot = p.slot;
+}
+
+void CellLists::grow() {
+  const std::size_t stride = 2 * stride_;
+  std::vector<std::int32_t> blocks((grid_.cells() + 1) * stride, 0);
+  for (std::size_t c = 0; c < grid_.cells(); ++c)
+    std::copy_n(blocks_.data() + c * stride_, stride_, blocks.data() + c * stride);
+  blocks_.swap(blocks);
+  stride_ = stride;
+  around_.assign(27 * stride_, -1);
+  place_columns();
+}
+
+std::size_t CellLists::bytes() const {
+  return place_.capacity() * sizeof(Place) + (blocks_.capacity() + around_.capacity()) * 4;
+}
+
+}  // namespace sfb::dpm
