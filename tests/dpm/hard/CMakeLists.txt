@@ -16,3 +16,5 @@ set_tests_properties(hard.validate.kinetics PROPERTIES LABELS validate
 add_test(NAME hard.validate.resting_bed COMMAND test_hard_resting_bed)
 set_tests_properties(hard.validate.resting_bed PROPERTIES LABELS validate
                      ENVIRONMENT SFB_LONG_BED=1 TIMEOUT 1200)
+sfb_gtest(test_event_queue SOURCES test_event_queue.cpp LIBS sfb::dpm_hard
+          LABEL verification PREFIX hard)

@@ -2,9 +2,10 @@
 // The event queue of the hard-sphere search (thesis 3.5.1): every particle has one next-event
 // time, and the queue answers "which particle's event comes first?". Only events before the
 // end of the current flow step (the horizon) need an order, and in a flow step only a fraction
-// of the particles have one, so the queue is an indexed binary heap of just those: small enough
-// to stay in cache. Ties go to the lower particle index, so the order of events is
-// deterministic.
+// of the particles have one, so the queue is an indexed heap of just those: small enough to stay
+// in cache. It is 4-ary: half the levels of a binary heap, and a node's four children lie side by
+// side (64 bytes), so a sift reads half as many places one after another. Ties go to the lower
+// particle index, so the order of events is deterministic.
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +27,9 @@ class EventQueue {
       pos_[i] = static_cast<std::int32_t>(heap_.size());
       heap_.push_back({t, static_cast<std::int32_t>(i)});
     }
-    for (auto at = static_cast<std::int32_t>(heap_.size() / 2) - 1; at >= 0; --at) sift_down(at);
+    const auto queued = static_cast<std::int32_t>(heap_.size());
+    if (queued > 1)  // from the last node with children up to the root
+      for (std::int32_t at = (queued - 2) / kArity; at >= 0; --at) sift_down(at);
   }
   // Particle i's next event is at time t: queued if t <= horizon, dropped otherwise.
   void set(std::int32_t i, double t) {
@@ -55,6 +58,7 @@ class EventQueue {
   std::size_t size() const { return heap_.size(); }
 
  private:
+  static constexpr std::int32_t kArity = 4;  // node k's children: kArity k + 1 .. kArity k + kArity
   struct Entry {
     double time;
     std::int32_t who;
