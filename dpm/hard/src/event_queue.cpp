@@ -47,7 +47,7 @@ void EventQueue::erase(std::int32_t at) {
   const Entry gone = heap_[static_cast<std::size_t>(at)];
   const Entry last = heap_.back();
   heap_.pop_back();
-  pos_[static_cast<std::size_t>(gone.who)] = -1;
+  pos_[gone.who] = -1;
   if (at == static_cast<std::int32_t>(heap_.size())) return;
   place(at, last);
   if (before(last, gone))

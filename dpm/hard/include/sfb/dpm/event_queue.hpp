@@ -6,6 +6,7 @@
 // in cache. It is 4-ary: half the levels of a binary heap, and a node's four children lie side by
 // side (64 bytes), so a sift reads half as many places one after another. Ties go to the lower
 // particle index, so the order of events is deterministic.
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -25,7 +26,7 @@ class EventQueue {
       const double t = time_of(i);
       if (!(t <= horizon)) continue;
       pos_[i] = static_cast<std::int32_t>(heap_.size());
-      heap_.push_back({t, static_cast<std::int32_t>(i)});
+      heap_.push_back(entry(t, static_cast<std::int32_t>(i)));
     }
     const auto queued = static_cast<std::int32_t>(heap_.size());
     if (queued > 1)  // from the last node with children up to the root
@@ -39,34 +40,39 @@ class EventQueue {
       return;
     }
     if (at < 0) {
-      heap_.push_back({t, i});
+      heap_.push_back(entry(t, i));
       const auto end = static_cast<std::int32_t>(heap_.size()) - 1;
       pos_[static_cast<std::size_t>(i)] = end;
       sift_up(end);
       return;
     }
     const Entry old = heap_[static_cast<std::size_t>(at)];
-    heap_[static_cast<std::size_t>(at)].time = t;
-    if (before({t, i}, old))
+    heap_[static_cast<std::size_t>(at)] = entry(t, i);
+    if (before(entry(t, i), old))
       sift_up(at);
     else
       sift_down(at);
   }
   bool empty() const { return heap_.empty(); }
-  std::int32_t first() const { return heap_.front().who; }
-  double first_time() const { return heap_.front().time; }
+  std::int32_t first() const { return static_cast<std::int32_t>(heap_.front().who); }
+  double first_time() const { return std::bit_cast<double>(heap_.front().time); }
   std::size_t size() const { return heap_.size(); }
 
  private:
   static constexpr std::int32_t kArity = 4;  // node k's children: kArity k + 1 .. kArity k + kArity
+  // The order of entries is that of one unsigned 128-bit number, the time's bits above the
+  // particle: one comparison without branches, ties to the lower particle. Queued times are
+  // >= +0 (now + s, both >= +0), and such doubles order like their bits.
   struct Entry {
-    double time;
-    std::int32_t who;
+    std::uint64_t who;   // the low half
+    std::uint64_t time;  // the bits of the time
   };
-  // Bitwise, not short-circuit: the heap's comparisons go either way unpredictably, and
-  // this compiles without branches.
+  __extension__ using Key = unsigned __int128;
+  static Entry entry(double t, std::int32_t i) {
+    return {static_cast<std::uint64_t>(i), std::bit_cast<std::uint64_t>(t)};
+  }
   static bool before(const Entry& a, const Entry& b) {
-    return (a.time < b.time) | ((a.time == b.time) & (a.who < b.who));
+    return ((Key{a.time} << 64) | a.who) < ((Key{b.time} << 64) | b.who);
   }
   void place(std::int32_t at, const Entry& e) {
     heap_[static_cast<std::size_t>(at)] = e;
