@@ -106,6 +106,7 @@ const std::int32_t* CellLists::around(std::int32_t i, std::int32_t& count) const
     default:
       count = gather<0>(grid_, blocks, stride_, columns_, index, out);
   }
+  for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
   return out;
 }
 

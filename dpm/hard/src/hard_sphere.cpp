@@ -307,8 +307,8 @@ void HardSphereSolver::predict(std::int32_t i) {
   }
   std::int32_t count = 0;
   const std::int32_t* const first = cells_.around(i, count);
-  const PartnerCollision partner =
-      earliest_partner_collision({x, now_, a.v, a.r}, i, f_.data(), first, count, now_, best);
+  const PartnerCollision partner = earliest_partner_collision({x, now_, a.v, a.r}, f_.data(), first,
+                                                              (count + 3) & ~3, now_, best);
   if (partner.with >= 0) best = partner.s, with = partner.with;
   counters_.predictions += static_cast<std::uint64_t>(count - 1);  // i is among them
   const auto ui = static_cast<std::size_t>(i);

@@ -42,8 +42,8 @@ class CellLists {
   }
   // The coordinate of the k-th cell face along `axis` (0: the box's lower edge).
   double face(int axis, int k) const { return grid_.lower[axis] + k * grid_.width[axis]; }
-  // The members of the 27 cells around particle i's, i among them: [around(i), + count).
-  // Valid until the next call.
+  // The members of the 27 cells around particle i's, i among them: [around(i), + count), then
+  // three copies of i (padding for groups of four). Valid until the next call.
   const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
   // Particle i goes through face 2 axis + up of its cell into the cell beyond.
   void cross(std::int32_t i, int face);

@@ -16,16 +16,17 @@ struct alignas(64) Flight {  // aligned, so that it is one line and not two
   double r;
 };
 
-// The earliest collision (eq. 3.55) of sphere `a` (position at `now`, velocity, radius; slot
-// `self`) with one of f[partners[0 .. count)] that comes before `before` (s from now): the
-// partner's slot, or -1 if none does, and the time. A pair touching or overlapping while
-// approaching meets now (s = 0). Ties go to the partner listed first. Built for several
-// instruction sets and picked at run time; with contraction off, each gives the same bits.
+// The earliest collision (eq. 3.55) of sphere `a` (position at `now`, velocity, radius) with one
+// of f[partners[0 .. count)] that comes before `before` (s from now): the partner's slot, or -1
+// if none does, and the time. `count` is a multiple of 4: pad the list with a's own slot (r = v
+// = 0, never a partner). A pair touching or overlapping while approaching meets now (s = 0).
+// Ties go to the partner listed first. Built for several instruction sets and picked at run
+// time; with contraction off, each gives the same bits.
 struct PartnerCollision {
   std::int32_t with;
   double s;
 };
-PartnerCollision earliest_partner_collision(const Flight& a, std::int32_t self, const Flight* f,
+PartnerCollision earliest_partner_collision(const Flight& a, const Flight* f,
                                             const std::int32_t* partners, std::int32_t count,
                                             double now, double before);
 

@@ -51,4 +51,11 @@ template <class Record>
   return (half[0] | half[1]) != 0;
 }
 
+// The lanes set in a comparison's result, as bits 0..3.
+[[gnu::always_inline]] inline unsigned bits(v4l m) {
+  const v4l b = m & v4l{1, 2, 4, 8};
+  const v4l half = b | __builtin_shuffle(b, v4l{2, 3, 0, 1});
+  return static_cast<unsigned>(half[0] | half[1]);
+}
+
 }  // namespace sfb::dpm::lanes4
