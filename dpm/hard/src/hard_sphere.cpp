@@ -278,7 +278,7 @@ std::size_t HardSphereSolver::first_changed() const {
 // Particle i's next event from now: the earliest of the face of its cell ahead on each axis
 // (or, where its cell is the last one, the wall there), and its partners (eq. 3.55). A wall lies
 // beyond the contact with the face of an inner cell, so only the last cells look at walls.
-void HardSphereSolver::predict(std::int32_t i) {
+void HardSphereSolver::find_event(std::int32_t i) {
   const Flight a = f_[i];
   const Vec3 x = a.x + (now_ - a.t) * a.v;
   double best = INFINITY;
@@ -314,13 +314,11 @@ void HardSphereSolver::predict(std::int32_t i) {
   const auto ui = static_cast<std::size_t>(i);
   event_[ui] = {now_ + best, with, with >= 0 ? body_[static_cast<std::size_t>(with)].version : 0,
                 counters_.flow_steps};
-  queue_.set(i, event_[ui].time);
 }
 
-void HardSphereSolver::predict_all() {
-  for (std::size_t i = 0; i < f_.size(); ++i) predict(static_cast<std::int32_t>(i));
-  ++counters_.full_predictions;
-  predictions_valid_ = true;
+void HardSphereSolver::predict(std::int32_t i) {
+  find_event(i);
+  queue_.set(i, event_[static_cast<std::size_t>(i)].time);
 }
 
 // The first collision of a particle in this flow step: it joins the step's colliders, and its
@@ -495,19 +493,21 @@ void HardSphereSolver::start_step(double duration) {
     f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
     kicked = true;
   }
-  // Stale times are replaced by predict_all.
-  queue_.fill(n, duration, [&](std::size_t i) { return event_[i].time; });
-  if (kicked || !predictions_valid_) {
-    predict_all();
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      if (counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
-        predict(static_cast<std::int32_t>(i));
-  }
+  // The events found first, then queued all at once (a heap built in one pass, not N inserts).
+  const bool all = kicked || !predictions_valid_;
+  queue_.fill(n, duration, [&](std::size_t i) {
+    if (all || counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
+      find_event(static_cast<std::int32_t>(i));
+    return event_[i].time;
+  });
+  if (all) ++counters_.full_predictions;
+  predictions_valid_ = true;
 }
 
 // Every particle to the end of the step, the second half kick, the state back to the caller,
 // and the clock restarted at zero for the next step.
+// In a closed box in one pass; with a wall missing, the state is written back only once no
+// particle has left.
 void HardSphereSolver::finish_step(double duration) {
   const std::size_t n = p_.size();
   bool kicked = false, outside = false;
@@ -522,15 +522,20 @@ void HardSphereSolver::finish_step(double duration) {
       f.v += (0.5 * duration * body_[i].inv_mass) * F;
       kicked = true;
     }
-    if (open) outside |= !box_.contains(f.x);  // only through a missing wall
-  }
-  for (std::size_t i = 0; i < n && outside; ++i)  // before any of the state is written back
-    if (!box_.contains(f_[i].x)) report_bad_particle(i, f_[i].x, f_[i].v, "left the box");
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.position[i] = f_[i].x;
-    p_.velocity[i] = f_[i].v;
     body_[i].last_collision -= duration;
     event_[i].time -= duration;
+    if (open) {
+      outside |= !box_.contains(f.x);  // only through a missing wall
+    } else {
+      p_.position[i] = f.x;
+      p_.velocity[i] = f.v;
+    }
+  }
+  for (std::size_t i = 0; i < n && outside; ++i)
+    if (!box_.contains(f_[i].x)) report_bad_particle(i, f_[i].x, f_[i].v, "left the box");
+  for (std::size_t i = 0; i < n && open; ++i) {
+    p_.position[i] = f_[i].x;
+    p_.velocity[i] = f_[i].v;
   }
   now_ = 0;
   predictions_valid_ = !kicked;

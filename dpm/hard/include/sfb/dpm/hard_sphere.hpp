@@ -118,8 +118,8 @@ class HardSphereSolver final : public ParticleCollisions {
   bool take_state();
   bool same_body(std::size_t i) const;
   std::size_t first_changed() const;
-  void predict(std::int32_t i);
-  void predict_all();
+  void find_event(std::int32_t i);  // event_[i], not queued
+  void predict(std::int32_t i);     // and queued
   Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }
   void move_to_now(std::int32_t i) {
     f_[i].x = position_now(i);
