@@ -284,26 +284,25 @@ void HardSphereSolver::find_event(std::int32_t i) {
   double best = INFINITY;
   std::int32_t with = kNoEvent;
   const CellGrid& grid = cells_.grid();
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < 3; ++axis) {  // selects, not branches, for the usual inner cells
     const double v = a.v[axis];
-    if (v == 0) continue;
-    const int up = v > 0, k = cells_.index(i, axis);
+    const int up = v > 0, ahead = cells_.index(i, axis) + up;  // the face ahead
     double s;
     std::int32_t code;
-    if (up ? k + 1 < grid.n[axis] : k > 0) {  // the face ahead, to the next cell
-      s = std::max((cells_.face(axis, k + up) - x[axis]) / v, 0.0);  // on it or past: now
+    if (ahead > 0 && ahead < grid.n[axis]) {  // not the box's edge: to the next cell
+      const double to_face = (cells_.face(axis, ahead) - x[axis]) / v;
+      s = v != 0 ? std::max(to_face, 0.0) : INFINITY;  // on it or past: now
       code = face_code(2 * axis + up);
     } else {  // the wall ahead
+      if (v == 0) continue;
       const int wall = 2 * axis + up;
       if (!box_.walls[static_cast<std::size_t>(wall)].present) continue;
       const double gap = up ? box_.upper[axis] - a.r - x[axis] : x[axis] - a.r - box_.lower[axis];
       s = gap > 0 ? gap / std::abs(v) : 0;  // touching or beyond: now
       code = wall_code(wall);
     }
-    if (s < best) {
-      best = s;
-      with = code;
-    }
+    with = s < best ? code : with;
+    best = std::min(s, best);
   }
   std::int32_t count = 0;
   const std::int32_t* const first = cells_.around(i, count);
