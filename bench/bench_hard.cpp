@@ -5,6 +5,7 @@
 //   bench_hard crossover  [sim_time=2e-3]   CPU time per simulated second, hard vs soft
 //                                           (k_n = 1e4 N/m, thesis materials) at 0.01..3 m/s
 //   bench_hard bed                          the same for a 1000-sphere bed at rest (gravity)
+//   bench_hard kicked PHI [RMS=0.1]          gravity kicks every flow step (a coupled run's cost)
 //   bench_hard skin PHI SKIN_IN_D...        throughput against the skin (cells 1 d + skin wide)
 //   bench_hard size PHI N...                throughput against the number of spheres
 // Run with OMP_NUM_THREADS=1; CPU time (std::clock) is printed besides wall time because the
@@ -183,6 +184,16 @@ void crossover(double sim_time) {
   }
 }
 
+// The cost a gas-coupled run pays: gravity kicks every particle every flow step, so every one
+// is predicted anew each step (thesis materials, 0.05 s or BENCH_SIM_TIME simulated).
+void kicked(double phi, double rms) {
+  Gas g = equilibrated(phi, 1.0);
+  for (Vec3& v : g.p.velocity) v = rms * v;
+  const char* e = std::getenv("BENCH_SIM_TIME");
+  const double sim = e ? std::atof(e) : 0.05;
+  print_hard("kicked", phi, run_hard(g, thesis_table(), 0, ~0ull, sim, true));
+}
+
 // A bed at rest on the floor (the thesis's dense, slow zone): 1000 spheres poured and settled
 // by the hard-sphere solver, then 0.02 s at rest timed with both models.
 void bed() {
@@ -236,6 +247,8 @@ int main(int argc, char** argv) {
     crossover(argc > 2 ? std::atof(argv[2]) : 2e-3);
   } else if (mode == "bed") {
     bed();
+  } else if (mode == "kicked" && argc > 2) {
+    kicked(std::atof(argv[2]), argc > 3 ? std::atof(argv[3]) : 0.1);
   } else if (mode == "skin" && argc > 3) {
     std::vector<double> skins;
     for (int i = 3; i < argc; ++i) skins.push_back(std::atof(argv[i]));
@@ -251,7 +264,7 @@ int main(int argc, char** argv) {
   } else {
     std::fprintf(stderr,
                  "usage: bench_hard throughput [collisions] | crossover [sim_time] | bed | "
-                 "skin PHI SKIN_IN_D... | size PHI N...\n");
+                 "kicked PHI [RMS] | skin PHI SKIN_IN_D... | size PHI N...\n");
     return 2;
   }
 }

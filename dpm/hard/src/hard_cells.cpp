@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace sfb::dpm {
 
@@ -10,7 +11,8 @@ CellGrid CellGrid::cover(const BoxWalls& box, double min_size, std::size_t parti
   CellGrid g;
   const Vec3 extent = box.upper - box.lower;
   double size = std::max(min_size, 1e-6 * std::max({extent.x, extent.y, extent.z}));
-  const double max_cells = std::max<double>(2.0 * static_cast<double>(particles), 4096);
+  const double max_cells =
+      std::max<double>(kMaxCellsPerParticle * static_cast<double>(particles), 4096);
   auto count = [&](double e) { return std::max(1, static_cast<int>(std::min(e / size, 1e6))); };
   for (;;) {
     for (int axis = 0; axis < 3; ++axis) g.n[axis] = count(extent[axis]);
@@ -52,31 +54,56 @@ void CellLists::build(const std::vector<Vec3>& x, const BoxWalls& box, double mi
 
 namespace {
 
-// The members of the cells (ix - 1 .. ix + 1, iy - 1 .. iy + 1, iz - 1 .. iz + 1) within the
-// grid, into out. A block's slots are copied whole, with the next block's count after them (one
-// copy of a size known when compiled), and the count advanced by its members: no branch on how
-// many there are.
+// Appends a cell's members to out[count ..]: the block's slots copied whole, with the next
+// block's count after them (one copy of a size known when compiled), and the count advanced by
+// the members, with no branch on how many there are.
 template <std::size_t Stride>
-std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, std::size_t stride,
-                    const std::ptrdiff_t* columns, const std::int32_t* index, std::int32_t* out) {
-  const std::size_t copy = Stride ? Stride : stride;
-  std::int32_t found = 0;
-  auto take = [&](const std::int32_t* b) __attribute__((always_inline)) {
-    std::memcpy(out + found, b + 1, copy * sizeof(std::int32_t));
-    found += b[0];
-  };
+struct Take {
+  std::size_t stride;
+  std::int32_t* out;
+  std::int32_t count = 0;
+  [[gnu::always_inline]] void operator()(const std::int32_t* b) {
+    std::memcpy(out + count, b + 1, (Stride ? Stride : stride) * sizeof(std::int32_t));
+    count += b[0];
+  }
+};
+
+// f(std::integral_constant<std::size_t, S>) with S = the stride if it is a common one, else 0.
+template <class F>
+auto by_stride(std::size_t stride, F&& f) {
+  switch (stride) {
+    case 4:
+      return f(std::integral_constant<std::size_t, 4>{});
+    case 8:
+      return f(std::integral_constant<std::size_t, 8>{});
+    case 16:
+      return f(std::integral_constant<std::size_t, 16>{});
+    default:
+      return f(std::integral_constant<std::size_t, 0>{});
+  }
+}
+
+bool inner(const CellGrid& g, const std::int32_t* index) {
+  return index[0] > 0 && index[0] + 1 < g.n[0] && index[1] > 0 && index[1] + 1 < g.n[1] &&
+         index[2] > 0 && index[2] + 1 < g.n[2];
+}
+
+// The members of the cells (ix - 1 .. ix + 1, iy - 1 .. iy + 1, iz - 1 .. iz + 1) within the
+// grid, into take.out.
+template <std::size_t Stride>
+std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* columns,
+                    const std::int32_t* index, Take<Stride> take) {
+  const std::size_t stride = Stride ? Stride : take.stride;
   const std::int32_t* centre =
       blocks + static_cast<std::size_t>(g.cell(index[0], index[1], index[2])) * stride;
-  const bool inner = index[0] > 0 && index[0] + 1 < g.n[0] && index[1] > 0 &&
-                     index[1] + 1 < g.n[1] && index[2] > 0 && index[2] + 1 < g.n[2];
-  if (inner) {  // the 9 columns of 3 blocks along z, adjacent in memory, at fixed offsets
+  if (inner(g, index)) {  // the 9 columns of 3 blocks along z, adjacent in memory
     for (int k = 0; k < 9; ++k) {
       const std::int32_t* b = centre + columns[k];
       take(b);
-      take(b + copy);
-      take(b + 2 * copy);
+      take(b + stride);
+      take(b + 2 * stride);
     }
-    return found;
+    return take.count;
   }
   const int z0 = std::max(index[2] - 1, 0), z1 = std::min(index[2] + 1, g.n[2] - 1);
   for (int cx = std::max(index[0] - 1, 0); cx <= std::min(index[0] + 1, g.n[0] - 1); ++cx)
@@ -84,34 +111,52 @@ std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, std::size_t s
       const std::int32_t* b = blocks + static_cast<std::size_t>(g.cell(cx, cy, z0)) * stride;
       for (int cz = z0; cz <= z1; ++cz, b += stride) take(b);
     }
-  return found;
+  return take.count;
+}
+
+// The members of cell c, then those of the 13 cells after it (see for_each_half_stencil).
+template <std::size_t Stride>
+std::int32_t half(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* forward,
+                  int c, const std::int32_t* index, Take<Stride> take) {
+  const std::size_t stride = Stride ? Stride : take.stride;
+  const std::int32_t* centre = blocks + static_cast<std::size_t>(c) * stride;
+  take(centre);
+  if (inner(g, index)) {
+    for (int k = 0; k < 13; ++k) take(centre + forward[k]);
+    return take.count;
+  }
+  for (int o = 14; o < 27; ++o) {  // the offsets after (0, 0, 0), x slowest
+    const int jx = index[0] + o / 9 - 1, jy = index[1] + (o / 3) % 3 - 1, jz = index[2] + o % 3 - 1;
+    if (jx < g.n[0] && jy >= 0 && jy < g.n[1] && jz >= 0 && jz < g.n[2])
+      take(blocks + static_cast<std::size_t>(g.cell(jx, jy, jz)) * stride);
+  }
+  return take.count;
 }
 
 }  // namespace
 
 const std::int32_t* CellLists::around(std::int32_t i, std::int32_t& count) const {
   const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
-  const std::int32_t* blocks = blocks_.data();
   std::int32_t* out = around_.data();
-  switch (stride_) {
-    case 4:
-      count = gather<4>(grid_, blocks, stride_, columns_, index, out);
-      break;
-    case 8:
-      count = gather<8>(grid_, blocks, stride_, columns_, index, out);
-      break;
-    case 16:
-      count = gather<16>(grid_, blocks, stride_, columns_, index, out);
-      break;
-    default:
-      count = gather<0>(grid_, blocks, stride_, columns_, index, out);
-  }
+  count = by_stride(stride_, [&](auto s) {
+    return gather(grid_, blocks_.data(), columns_, index, Take<s()>{stride_, out});
+  });
   for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
   return out;
 }
 
+std::int32_t CellLists::half_stencil(int c, std::array<int, 3> index, std::int32_t* out) const {
+  return by_stride(stride_, [&](auto s) {
+    return half(grid_, blocks_.data(), forward_, c, index.data(), Take<s()>{stride_, out});
+  });
+}
+
 // The offsets from a cell's block to the first (lowest z) blocks of the 9 columns around it.
 void CellLists::place_columns() {
+  for (int o = 14; o < 27; ++o)
+    forward_[o - 14] = (static_cast<std::ptrdiff_t>(o / 9 - 1) * grid_.n[1] * grid_.n[2] +
+                        static_cast<std::ptrdiff_t>((o / 3) % 3 - 1) * grid_.n[2] + (o % 3 - 1)) *
+                       static_cast<std::ptrdiff_t>(stride_);
   int k = 0;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)

@@ -275,14 +275,12 @@ std::size_t HardSphereSolver::first_changed() const {
   return n;
 }
 
-// Particle i's next event from now: the earliest of the face of its cell ahead on each axis
-// (or, where its cell is the last one, the wall there), and its partners (eq. 3.55). A wall lies
+// The earliest of the face of particle i's cell ahead on each axis (or, where its cell is the
+// last one, the wall there), from now, with i at x: {s, code}, or {inf, kNoEvent}. A wall lies
 // beyond the contact with the face of an inner cell, so only the last cells look at walls.
-void HardSphereSolver::find_event(std::int32_t i) {
-  const Flight a = f_[i];
-  const Vec3 x = a.x + (now_ - a.t) * a.v;
-  double best = INFINITY;
-  std::int32_t with = kNoEvent;
+HardSphereSolver::Next HardSphereSolver::face_or_wall(std::int32_t i, Vec3 x) const {
+  const Flight& a = f_[static_cast<std::size_t>(i)];
+  Next next{INFINITY, kNoEvent};
   const CellGrid& grid = cells_.grid();
   for (int axis = 0; axis < 3; ++axis) {  // selects, not branches, for the usual inner cells
     const double v = a.v[axis];
@@ -301,18 +299,60 @@ void HardSphereSolver::find_event(std::int32_t i) {
       s = gap > 0 ? gap / std::abs(v) : 0;  // touching or beyond: now
       code = wall_code(wall);
     }
-    with = s < best ? code : with;
-    best = std::min(s, best);
+    next.with = s < next.s ? code : next.with;
+    next.s = std::min(s, next.s);
   }
+  return next;
+}
+
+void HardSphereSolver::set_event(std::int32_t i, Next next) {
+  event_[static_cast<std::size_t>(i)] = {
+      now_ + next.s, next.with,
+      next.with >= 0 ? body_[static_cast<std::size_t>(next.with)].version : 0,
+      counters_.flow_steps};
+}
+
+// Particle i's next event from now: the earliest of its face or wall and its partners among
+// the cells around (eq. 3.55).
+void HardSphereSolver::find_event(std::int32_t i) {
+  const Flight& a = f_[static_cast<std::size_t>(i)];
+  const Vec3 x = a.x + (now_ - a.t) * a.v;
+  Next next = face_or_wall(i, x);
   std::int32_t count = 0;
   const std::int32_t* const first = cells_.around(i, count);
   const PartnerCollision partner = earliest_partner_collision({x, now_, a.v, a.r}, f_.data(), first,
-                                                              (count + 3) & ~3, now_, best);
-  if (partner.with >= 0) best = partner.s, with = partner.with;
+                                                              (count + 3) & ~3, now_, next.s);
+  if (partner.with >= 0) next = {partner.s, partner.with};
   counters_.predictions += static_cast<std::uint64_t>(count - 1);  // i is among them
-  const auto ui = static_cast<std::size_t>(i);
-  event_[ui] = {now_ + best, with, with >= 0 ? body_[static_cast<std::size_t>(with)].version : 0,
-                counters_.flow_steps};
+  set_event(i, next);
+}
+
+// Every particle's next event at the start of a flow step, each pair's time (3.55) computed once
+// for both its particles: the faces and walls first, then the pairs over half the stencil, cell
+// by cell. now_ is 0 and so is every particle's own time, so a pair's time is the same bits from
+// either side (r and v only change sign): the events are those of find_event for each particle,
+// except that of two partners met at exactly the same time the other one may be kept.
+void HardSphereSolver::find_all_events() {
+  const std::size_t n = f_.size();
+  pair_best_.resize(n);
+  pair_with_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Next next = face_or_wall(static_cast<std::int32_t>(i), f_[i].x);
+    pair_best_[i] = next.s;
+    pair_with_[i] = next.with;
+  }
+  cells_.for_each_half_stencil([&](std::int32_t* list, std::int32_t own, std::int32_t count) {
+    for (std::int32_t k = 0; k < own; ++k) {
+      const std::int32_t i = list[k];
+      for (int p = 0; p < 4; ++p) list[count + p] = i;  // the padding
+      const std::int32_t later = count - k - 1;         // the partners after i
+      lower_pair_collisions(f_[static_cast<std::size_t>(i)], i, f_.data(), list + k + 1,
+                            (later + 3) & ~3, now_, pair_best_.data(), pair_with_.data());
+      counters_.predictions += static_cast<std::uint64_t>(later);
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    set_event(static_cast<std::int32_t>(i), {pair_best_[i], pair_with_[i]});
 }
 
 void HardSphereSolver::predict(std::int32_t i) {
@@ -494,8 +534,9 @@ void HardSphereSolver::start_step(double duration) {
   }
   // The events found first, then queued all at once (a heap built in one pass, not N inserts).
   const bool all = kicked || !predictions_valid_;
+  if (all) find_all_events();
   queue_.fill(n, duration, [&](std::size_t i) {
-    if (all || counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
+    if (!all && counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
       find_event(static_cast<std::int32_t>(i));
     return event_[i].time;
   });

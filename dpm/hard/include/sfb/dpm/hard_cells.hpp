@@ -9,6 +9,7 @@
 // one its events put it in, not the one its rounded position falls in, so membership never
 // flickers at a face; the cells are made wider than the diameter by a margin far above the
 // round-off between the two.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,7 +20,10 @@
 namespace sfb::dpm {
 
 // A grid of cells over the box, at least `min_size` wide, coarser if the box is much larger
-// than its particles (at most ~2 cells per particle). Points outside go to the nearest cell.
+// than its particles (at most kMaxCellsPerParticle cells per particle: narrower cells make a
+// dilute gas's predictions cheaper and its crossings more frequent; the choice is measured in
+// docs/accuracy-vs-cost.md). Points outside go to the nearest cell.
+inline constexpr double kMaxCellsPerParticle = 4;
 struct CellGrid {
   int n[3] = {1, 1, 1};
   Vec3 lower, width, inv_width;
@@ -45,6 +49,21 @@ class CellLists {
   // The members of the 27 cells around particle i's, i among them: [around(i), + count), then
   // three copies of i (padding for groups of four). Valid until the next call.
   const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
+  // Each pair once: for every cell with members, visit(list, own, count) with the cell's
+  // members first (`own` of them) and then those of the 13 cells after it among the 27 around
+  // it (x-major order): list[0 .. count), with room for 4 more entries.
+  template <class Visit>
+  void for_each_half_stencil(Visit&& visit) const {
+    for (int ix = 0; ix < grid_.n[0]; ++ix)
+      for (int iy = 0; iy < grid_.n[1]; ++iy)
+        for (int iz = 0; iz < grid_.n[2]; ++iz) {
+          const int c = grid_.cell(ix, iy, iz);
+          const std::int32_t own = blocks_[static_cast<std::size_t>(c) * stride_];
+          if (own == 0) continue;
+          std::int32_t* list = around_.data();
+          visit(list, own, half_stencil(c, {ix, iy, iz}, list));
+        }
+  }
   // Particle i goes through face 2 axis + up of its cell into the cell beyond.
   void cross(std::int32_t i, int face);
   // Particle i, put at x by someone else, joins the cell x falls in.
@@ -59,6 +78,7 @@ class CellLists {
   void unlink(std::int32_t i);
   void grow();
   void place_columns();
+  std::int32_t half_stencil(int c, std::array<int, 3> index, std::int32_t* out) const;
 
   CellGrid grid_;
   struct Place {
@@ -71,6 +91,7 @@ class CellLists {
   std::size_t stride_ = 0;
   std::vector<std::int32_t> blocks_;
   std::ptrdiff_t columns_[9] = {};            // see place_columns()
+  std::ptrdiff_t forward_[13] = {};           // the same for the 13 cells after a cell
   mutable std::vector<std::int32_t> around_;  // scratch of around()
 };
 

@@ -30,4 +30,13 @@ PartnerCollision earliest_partner_collision(const Flight& a, const Flight* f,
                                             const std::int32_t* partners, std::int32_t count,
                                             double now, double before);
 
+// Each pair of sphere `a` (slot `self`, position at `now`) and one of f[partners[0 .. count)],
+// once for both: a collision (3.55) before best[self] lowers best[self] to its time and sets
+// with[self] to the partner, and one before best[partner] does the same for the partner. Both
+// arrays are indexed by slot. `count` is a multiple of 4, padded with `self`; ties go to the pair
+// seen first.
+void lower_pair_collisions(const Flight& a, std::int32_t self, const Flight* f,
+                           const std::int32_t* partners, std::int32_t count, double now,
+                           double* best, std::int32_t* with);
+
 }  // namespace sfb::dpm

@@ -118,7 +118,14 @@ class HardSphereSolver final : public ParticleCollisions {
   bool take_state();
   bool same_body(std::size_t i) const;
   std::size_t first_changed() const;
+  struct Next {  // an event found: s from now and with whom (a slot or a code)
+    double s;
+    std::int32_t with;
+  };
+  Next face_or_wall(std::int32_t i, Vec3 x) const;
+  void set_event(std::int32_t i, Next next);
   void find_event(std::int32_t i);  // event_[i], not queued
+  void find_all_events();           // at the start of a step
   void predict(std::int32_t i);     // and queued
   Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }
   void move_to_now(std::int32_t i) {
@@ -168,6 +175,8 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<Vec3> omega_backup_;          // and their spins at its start
   std::uint64_t step_elastic_ = 0;
   EventQueue queue_;
+  std::vector<double> pair_best_;  // scratch of find_all_events()
+  std::vector<std::int32_t> pair_with_;
   CellLists cells_;
   double now_ = 0;      // s since the start of the flow step
   double elapsed_ = 0;  // s, all flow steps so far
