@@ -6,7 +6,7 @@
 //                                           (k_n = 1e4 N/m, thesis materials) at 0.01..3 m/s
 //   bench_hard bed                          the same for a 1000-sphere bed at rest (gravity)
 //   bench_hard kicked PHI [RMS=0.1]          gravity kicks every flow step (a coupled run's cost)
-//   bench_hard skin PHI SKIN_IN_D...        throughput against the skin (cells 1 d + skin wide)
+//   bench_hard skin PHI SKIN_IN_D...        throughput against the skin (cells >= 1 d + skin wide)
 //   bench_hard size PHI N...                throughput against the number of spheres
 // Run with OMP_NUM_THREADS=1; CPU time (std::clock) is printed besides wall time because the
 // machine may be shared.

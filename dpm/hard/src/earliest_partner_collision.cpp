@@ -105,8 +105,10 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void lower_pair_col
       const int l = std::countr_zero(m);
       const std::int32_t other = j[l];
       const double s = pair_time(terms, l, std::max(best[self], best[other]));
-      if (s < best[self]) best[self] = s, with[self] = other;
-      if (s < best[other]) best[other] = s, with[other] = self;
+      // Each side with its own test, as earliest_partner_collision makes it: the same bits.
+      const double c = terms.c[l], b2 = 2 * terms.b[l];
+      if (s < best[self] && !(c + b2 * best[self] > 0)) best[self] = s, with[self] = other;
+      if (s < best[other] && !(c + b2 * best[other] > 0)) best[other] = s, with[other] = self;
     }
   }
 }

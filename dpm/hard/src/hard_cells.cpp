@@ -27,8 +27,10 @@ CellGrid CellGrid::cover(const BoxWalls& box, double min_size, std::size_t parti
   return g;
 }
 
+// Clamped before the conversion (which is undefined for NaN and beyond int's range).
 int CellGrid::index(Vec3 x, int axis) const {
-  return std::clamp(static_cast<int>((x[axis] - lower[axis]) * inv_width[axis]), 0, n[axis] - 1);
+  const double u = (x[axis] - lower[axis]) * inv_width[axis];
+  return u >= 1 ? static_cast<int>(std::min(u, n[axis] - 1.0)) : 0;  // NaN: 0
 }
 
 void CellLists::build(const std::vector<Vec3>& x, const BoxWalls& box, double min_width) {

@@ -21,9 +21,11 @@ constexpr std::int32_t face_code(int face) {
   return -7 - face;
 }
 
-// The cells are wider than the largest diameter by this fraction: a particle's position may
-// stray from its cell by round-off (~1e-16 of the box), far less.
-constexpr double kCellMargin = 1e-9;
+// The cells are wider than the largest diameter by a margin above the round-off by which a
+// particle's position may stray from its cell: 1e-9 of the diameter, or 1e-12 of the box's
+// largest coordinate (~4,500 ulp there; the moves to the ends of flow steps drift by at most
+// kRefreshSteps ulp), whichever is more.
+constexpr double kCellMargin = 1e-9, kCoordinateMargin = 1e-12;
 
 // The TC safeguard's collision: elastic and frictionless.
 constexpr ContactMaterial kElastic{1.0, 0.0, 0.0};
@@ -149,7 +151,11 @@ void HardSphereSolver::set_gravity_forces() {
 double HardSphereSolver::min_cell_width() const {
   double r_max = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) r_max = std::max(r_max, p_.radius[i]);
-  return r_max > 0 ? 2 * r_max * (1 + kCellMargin) + settings_.skin : 1e-3;
+  double coordinate = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    coordinate = std::max({coordinate, std::abs(box_.lower[axis]), std::abs(box_.upper[axis])});
+  const double margin = std::max(kCellMargin * 2 * r_max, kCoordinateMargin * coordinate);
+  return r_max > 0 ? 2 * r_max + margin + settings_.skin : 1e-3;
 }
 
 double HardSphereSolver::cell_width() const {
@@ -289,7 +295,7 @@ HardSphereSolver::Next HardSphereSolver::face_or_wall(std::int32_t i, Vec3 x) co
     std::int32_t code;
     if (ahead > 0 && ahead < grid.n[axis]) {  // not the box's edge: to the next cell
       const double to_face = (cells_.face(axis, ahead) - x[axis]) / v;
-      s = v != 0 ? std::max(to_face, 0.0) : INFINITY;  // on it or past: now
+      s = v != 0 ? (to_face > 0 ? to_face : 0.0) : INFINITY;  // on it or past: now (+0)
       code = face_code(2 * axis + up);
     } else {  // the wall ahead
       if (v == 0) continue;
@@ -562,13 +568,13 @@ void HardSphereSolver::finish_step(double duration) {
       f.v += (0.5 * duration * body_[i].inv_mass) * F;
       kicked = true;
     }
-    body_[i].last_collision -= duration;
-    event_[i].time -= duration;
     if (open) {
       outside |= !box_.contains(f.x);  // only through a missing wall
     } else {
       p_.position[i] = f.x;
       p_.velocity[i] = f.v;
+      body_[i].last_collision -= duration;
+      event_[i].time -= duration;
     }
   }
   for (std::size_t i = 0; i < n && outside; ++i)
@@ -576,6 +582,8 @@ void HardSphereSolver::finish_step(double duration) {
   for (std::size_t i = 0; i < n && open; ++i) {
     p_.position[i] = f_[i].x;
     p_.velocity[i] = f_[i].v;
+    body_[i].last_collision -= duration;
+    event_[i].time -= duration;
   }
   now_ = 0;
   predictions_valid_ = !kicked;

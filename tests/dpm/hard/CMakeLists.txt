@@ -18,3 +18,5 @@ set_tests_properties(hard.validate.resting_bed PROPERTIES LABELS validate
                      ENVIRONMENT SFB_LONG_BED=1 TIMEOUT 1200)
 sfb_gtest(test_event_queue SOURCES test_event_queue.cpp LIBS sfb::dpm_hard
           LABEL verification PREFIX hard)
+sfb_gtest(test_pair_kernels SOURCES test_pair_kernels.cpp LIBS sfb::dpm_hard
+          LABEL verification PREFIX hard)

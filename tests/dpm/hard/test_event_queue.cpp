@@ -2,6 +2,7 @@
 // turn, ties to the lower index, times beyond the horizon dropped, over many random updates.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -58,4 +59,31 @@ TEST(EventQueue, PopsInTheOrderOfASortedReference) {
     }
     EXPECT_EQ(q.empty(), ref.order.empty());
   }
+}
+
+// A -0 time is a 0 (the heap orders times by their bits), a time at the horizon is queued and
+// one beyond it is not, and a queue filled again forgets what it held.
+TEST(EventQueue, SignedZeroHorizonAndRefill) {
+  EventQueue q;
+  q.reset(4);
+  const double first[4] = {0.0, -0.0, 1.0, 1.5};
+  q.fill(4, 1.0, [&](std::size_t i) { return first[i]; });
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.first(), 0);  // a tie of +0 and -0: the lower particle
+  q.set(0, 2.0);            // beyond the horizon: dropped
+  EXPECT_EQ(q.first(), 1);
+  EXPECT_FALSE(std::signbit(q.first_time()));
+  q.set(1, -0.0);  // again, as a set
+  EXPECT_EQ(q.first(), 1);
+  q.set(3, 0.5);
+  q.set(1, 1.0);  // at the horizon: queued, after particle 3
+  EXPECT_EQ(q.first(), 3);
+  const double second[4] = {0.5, 0.25, 0.75, INFINITY};
+  q.fill(4, 1.0, [&](std::size_t i) { return second[i]; });
+  ASSERT_EQ(q.size(), 3u);
+  for (const std::int32_t expected : {1, 0, 2}) {
+    ASSERT_EQ(q.first(), expected);
+    q.set(expected, INFINITY);
+  }
+  EXPECT_TRUE(q.empty());
 }

@@ -4,7 +4,8 @@
 // end of the current flow step (the horizon) need an order, and in a flow step only a fraction
 // of the particles have one, so the queue is an indexed heap of just those: small enough to stay
 // in cache. It is 4-ary: half the levels of a binary heap, and a node's four children lie side by
-// side (64 bytes), so a sift reads half as many places one after another. Ties go to the lower
+// side (64 bytes, in two cache lines at most), so a sift reads half as many places one after
+// another. Ties go to the lower
 // particle index, so the order of events is deterministic.
 #include <bit>
 #include <cstdint>
@@ -62,14 +63,15 @@ class EventQueue {
   static constexpr std::int32_t kArity = 4;  // node k's children: kArity k + 1 .. kArity k + kArity
   // The order of entries is that of one unsigned 128-bit number, the time's bits above the
   // particle: one comparison without branches, ties to the lower particle. Queued times are
-  // >= +0 (now + s, both >= +0), and such doubles order like their bits.
+  // >= 0 (now + s, both >= 0; + 0.0 turns a -0 into +0), and such doubles order like their
+  // bits.
   struct Entry {
     std::uint64_t who;   // the low half
     std::uint64_t time;  // the bits of the time
   };
   __extension__ using Key = unsigned __int128;
   static Entry entry(double t, std::int32_t i) {
-    return {static_cast<std::uint64_t>(i), std::bit_cast<std::uint64_t>(t)};
+    return {static_cast<std::uint64_t>(i), std::bit_cast<std::uint64_t>(t + 0.0)};
   }
   static bool before(const Entry& a, const Entry& b) {
     return ((Key{a.time} << 64) | a.who) < ((Key{b.time} << 64) | b.who);

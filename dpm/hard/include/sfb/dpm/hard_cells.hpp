@@ -20,7 +20,8 @@
 namespace sfb::dpm {
 
 // A grid of cells over the box, at least `min_size` wide, coarser if the box is much larger
-// than its particles (at most kMaxCellsPerParticle cells per particle: narrower cells make a
+// than its particles (at most kMaxCellsPerParticle cells per particle, or 4096 cells, whichever is
+// more: narrower cells make a
 // dilute gas's predictions cheaper and its crossings more frequent; the choice is measured in
 // docs/accuracy-vs-cost.md). Points outside go to the nearest cell.
 inline constexpr double kMaxCellsPerParticle = 4;
@@ -47,7 +48,8 @@ class CellLists {
   // The coordinate of the k-th cell face along `axis` (0: the box's lower edge).
   double face(int axis, int k) const { return grid_.lower[axis] + k * grid_.width[axis]; }
   // The members of the 27 cells around particle i's, i among them: [around(i), + count), then
-  // three copies of i (padding for groups of four). Valid until the next call.
+  // three copies of i (padding for groups of four). Valid until the next call of around(),
+  // for_each_half_stencil(), cross() or move().
   const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
   // Each pair once: for every cell with members, visit(list, own, count) with the cell's
   // members first (`own` of them) and then those of the 13 cells after it among the 27 around
@@ -87,7 +89,7 @@ class CellLists {
   };
   std::vector<Place> place_;
   // Cell c's block: blocks_[c stride_] = members m, then the m members; room for stride_ - 1.
-  // One block more at the end, unused.
+  // One block more at the end, read (not used) by the whole-block copies of the last cell.
   std::size_t stride_ = 0;
   std::vector<std::int32_t> blocks_;
   std::ptrdiff_t columns_[9] = {};            // see place_columns()

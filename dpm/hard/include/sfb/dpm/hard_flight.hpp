@@ -18,10 +18,10 @@ struct alignas(64) Flight {  // aligned, so that it is one line and not two
 
 // The earliest collision (eq. 3.55) of sphere `a` (position at `now`, velocity, radius) with one
 // of f[partners[0 .. count)] that comes before `before` (s from now): the partner's slot, or -1
-// if none does, and the time. `count` is a multiple of 4: pad the list with a's own slot (r = v
-// = 0, never a partner). A pair touching or overlapping while approaching meets now (s = 0).
-// Ties go to the partner listed first. Built for several instruction sets and picked at run
-// time; with contraction off, each gives the same bits.
+// if none does, and the time. `count` is a multiple of 4: pad the list with a's own slot (its
+// relative position and velocity are 0: never a partner). A pair touching or overlapping while
+// approaching meets now (s = 0). Ties go to the partner listed first. Built for several instruction
+// sets and picked at run time; with contraction off, each gives the same bits.
 struct PartnerCollision {
   std::int32_t with;
   double s;
@@ -34,7 +34,8 @@ PartnerCollision earliest_partner_collision(const Flight& a, const Flight* f,
 // once for both: a collision (3.55) before best[self] lowers best[self] to its time and sets
 // with[self] to the partner, and one before best[partner] does the same for the partner. Both
 // arrays are indexed by slot. `count` is a multiple of 4, padded with `self`; ties go to the pair
-// seen first.
+// seen first. Each side is tested as earliest_partner_collision tests it, so sweeping all pairs
+// this way gives each particle the same bits as predicting it alone (at a common time).
 void lower_pair_collisions(const Flight& a, std::int32_t self, const Flight* f,
                            const std::int32_t* partners, std::int32_t count, double now,
                            double* best, std::int32_t* with);

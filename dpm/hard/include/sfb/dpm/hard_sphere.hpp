@@ -43,10 +43,10 @@ namespace sfb::dpm {
 
 struct HardSphereSettings {
   Vec3 gravity{0, 0, -9.81};
-  // Skin, m: the cells of the partner search are at least the largest diameter plus this wide
-  // (eq. 3.54 lists partners within r_a + r_max + 2 v_max dt_flow). A cost parameter only:
+  // Skin, m: the cells of the partner search are at least the largest diameter (with a round-off
+  // margin) plus this wide, coarser in a dilute gas (hard_cells.hpp). A cost parameter only:
   // wider cells mean more partners per prediction and fewer cell changes
-  // (docs/accuracy-vs-cost.md).
+  // (docs/accuracy-vs-cost.md). Eq. 3.54's v_max bound is not needed.
   double skin = 0;
   // TC-model time, s: a particle's collision less than tc after its previous one is elastic
   // and frictionless. 0 switches the safeguard off.
