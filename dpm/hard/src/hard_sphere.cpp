@@ -218,8 +218,9 @@ bool HardSphereSolver::take_state() {
                  static_cast<double>(counters_.cell_crossings - crossings_at_setup_) >
                      kCrossingsPerSort * static_cast<double>(n);
   std::size_t first = n;  // the first particle the caller changed since the last step
+  forceless_ = false;
   if (!rebuild) {
-    const std::size_t k = first_changed();
+    const std::size_t k = first_changed(forceless_);
     if (k < n) {
       rebuild = !same_body(k);
       if (!same(p_.position[k], f_[k].x) || !same(p_.velocity[k], f_[k].v)) first = k;
@@ -256,8 +257,9 @@ bool HardSphereSolver::same_body(std::size_t i) const {
 
 // The first particle whose state differs from the solver's copy, or n. Most steps nothing
 // changed, and every particle is compared: bit for bit (so a NaN counts as a change), in
-// blocks without branches, and only a block that differs is searched.
-std::size_t HardSphereSolver::first_changed() const {
+// blocks without branches, and only a block that differs is searched. When none differs, also
+// whether no particle has an external force (a -0 is none), so that the kicks can be skipped.
+std::size_t HardSphereSolver::first_changed(bool& forceless) const {
   constexpr std::size_t kBlock = 64;
   const std::size_t n = p_.size();
   auto difference = [&](std::size_t i) {  // 0 if particle i is as the solver has it
@@ -270,14 +272,26 @@ std::size_t HardSphereSolver::first_changed() const {
            bit_difference(p_.inv_inertia[i], b.inv_inertia) |
            static_cast<std::uint64_t>(p_.species[i] ^ b.species);
   };
+  auto force = [&](std::size_t i) {  // 0 if particle i has no external force
+    const Vec3 F = p_.external_force[i];
+    return (std::bit_cast<std::uint64_t>(F.x) | std::bit_cast<std::uint64_t>(F.y) |
+            std::bit_cast<std::uint64_t>(F.z))
+           << 1;  // the signs dropped
+  };
+  std::uint64_t forces = 0;
+  forceless = false;
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t end = std::min(n, start + kBlock);
     std::uint64_t any = 0;
-    for (std::size_t i = start; i < end; ++i) any |= difference(i);
+    for (std::size_t i = start; i < end; ++i) {
+      any |= difference(i);
+      forces |= force(i);
+    }
     if (any)
       for (std::size_t i = start; i < end; ++i)
         if (difference(i)) return i;
   }
+  forceless = forces == 0;
   return n;
 }
 
@@ -531,7 +545,7 @@ void HardSphereSolver::start_step(double duration) {
   if (take_state()) predictions_valid_ = false;
   now_ = 0;
   bool kicked = false;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && !forceless_; ++i) {
     const Vec3 F = p_.external_force[i];
     if (F.x == 0 && F.y == 0 && F.z == 0) continue;
     if (!finite(F)) report_bad_particle(i, f_[i].x, f_[i].v, "has a non-finite external force");
@@ -559,11 +573,12 @@ void HardSphereSolver::finish_step(double duration) {
   bool kicked = false, outside = false;
   const bool open =
       !std::all_of(box_.walls.begin(), box_.walls.end(), [](const Wall& w) { return w.present; });
+  const bool forces = !forceless_;  // as at the start of the step
   for (std::size_t i = 0; i < n; ++i) {
     Flight& f = f_[i];
     f.x += (duration - f.t) * f.v;
     f.t = 0;
-    const Vec3 F = p_.external_force[i];
+    const Vec3 F = forces ? p_.external_force[i] : Vec3{};
     if (F.x != 0 || F.y != 0 || F.z != 0) {
       f.v += (0.5 * duration * body_[i].inv_mass) * F;
       kicked = true;

@@ -117,7 +117,7 @@ class HardSphereSolver final : public ParticleCollisions {
   void setup();
   bool take_state();
   bool same_body(std::size_t i) const;
-  std::size_t first_changed() const;
+  std::size_t first_changed(bool& forceless) const;
   struct Next {  // an event found: s from now and with whom (a slot or a code)
     double s;
     std::int32_t with;
@@ -181,6 +181,7 @@ class HardSphereSolver final : public ParticleCollisions {
   double now_ = 0;      // s since the start of the flow step
   double elapsed_ = 0;  // s, all flow steps so far
   bool ready_ = false, predictions_valid_ = false;
+  bool forceless_ = false;  // this step no particle has an external force (first_changed)
   std::uint64_t crossings_at_setup_ = 0;
   std::uint64_t step_collision_count_ = 0;
   HardSphereCounters counters_;
