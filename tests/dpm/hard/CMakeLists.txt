@@ -20,3 +20,5 @@ sfb_gtest(test_event_queue SOURCES test_event_queue.cpp LIBS sfb::dpm_hard
           LABEL verification PREFIX hard)
 sfb_gtest(test_pair_kernels SOURCES test_pair_kernels.cpp LIBS sfb::dpm_hard
           LABEL verification PREFIX hard)
+sfb_gtest(test_hard_cells SOURCES test_hard_cells.cpp LIBS sfb::dpm_hard
+          LABEL verification PREFIX hard)
