@@ -1,12 +1,12 @@
 #pragma once
 // The event queue of the hard-sphere search (thesis 3.5.1): every particle has one next-event
-// time, and the queue answers "which particle's event comes first?". Only events before the
-// end of the current flow step (the horizon) need an order, and in a flow step only a fraction
-// of the particles have one, so the queue is an indexed heap of just those: small enough to stay
-// in cache. It is 4-ary: half the levels of a binary heap, and a node's four children lie side by
-// side (64 bytes, in two cache lines at most), so a sift reads half as many places one after
-// another. Ties go to the lower
-// particle index, so the order of events is deterministic.
+// time, and the queue answers "which particle's event comes first?". Only events before the end
+// of the current flow step (the horizon) need an order, and in a flow step only a fraction of the
+// particles have one, so only those are queued. They are kept in buckets, equal slices of the
+// flow step (a calendar queue, about two events per bucket): an event goes into its bucket
+// unsorted, in a few instructions, and only the earliest non-empty bucket is kept in order, as a
+// small 4-ary heap. Events never come before the present, so buckets before that one stay
+// empty. Ties go to the lower particle index, so the order of events is deterministic.
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -17,47 +17,24 @@ class EventQueue {
  public:
   // Room for particles 0..n-1, empty, horizon -inf.
   void reset(std::size_t n);
-  // Empties the queue and queues every particle i < n with time_of(i) <= horizon.
+  // Empties the queue and queues every particle i < n with time_of(i) <= horizon, times >= 0.
   template <class TimeOf>
   void fill(std::size_t n, double horizon, TimeOf&& time_of) {
-    for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.who)] = -1;
-    heap_.clear();
+    clear();
     horizon_ = horizon;
     for (std::size_t i = 0; i < n; ++i) {
       const double t = time_of(i);
-      if (!(t <= horizon)) continue;
-      pos_[i] = static_cast<std::int32_t>(heap_.size());
-      heap_.push_back(entry(t, static_cast<std::int32_t>(i)));
+      if (t <= horizon) scratch_.push_back(entry(t, static_cast<std::int32_t>(i)));
     }
-    const auto queued = static_cast<std::int32_t>(heap_.size());
-    if (queued > 1)  // from the last node with children up to the root
-      for (std::int32_t at = (queued - 2) / kArity; at >= 0; --at) sift_down(at);
+    distribute();
   }
-  // Particle i's next event is at time t: queued if t <= horizon, dropped otherwise.
-  void set(std::int32_t i, double t) {
-    const std::int32_t at = pos_[static_cast<std::size_t>(i)];
-    if (!(t <= horizon_)) {
-      if (at >= 0) erase(at);
-      return;
-    }
-    if (at < 0) {
-      heap_.push_back(entry(t, i));
-      const auto end = static_cast<std::int32_t>(heap_.size()) - 1;
-      pos_[static_cast<std::size_t>(i)] = end;
-      sift_up(end);
-      return;
-    }
-    const Entry old = heap_[static_cast<std::size_t>(at)];
-    heap_[static_cast<std::size_t>(at)] = entry(t, i);
-    if (before(entry(t, i), old))
-      sift_up(at);
-    else
-      sift_down(at);
-  }
-  bool empty() const { return heap_.empty(); }
-  std::int32_t first() const { return static_cast<std::int32_t>(heap_.front().who); }
-  double first_time() const { return std::bit_cast<double>(heap_.front().time); }
-  std::size_t size() const { return heap_.size(); }
+  // Particle i's next event is at time t (>= the time of the first event): queued if
+  // t <= horizon, dropped otherwise.
+  void set(std::int32_t i, double t);
+  bool empty() const { return size_ == 0; }
+  std::int32_t first() const { return static_cast<std::int32_t>(current().front().who); }
+  double first_time() const { return std::bit_cast<double>(current().front().time); }
+  std::size_t size() const { return size_; }
 
  private:
   static constexpr std::int32_t kArity = 4;  // node k's children: kArity k + 1 .. kArity k + kArity
@@ -76,17 +53,37 @@ class EventQueue {
   static bool before(const Entry& a, const Entry& b) {
     return ((Key{a.time} << 64) | a.who) < ((Key{b.time} << 64) | b.who);
   }
-  void place(std::int32_t at, const Entry& e) {
-    heap_[static_cast<std::size_t>(at)] = e;
-    pos_[static_cast<std::size_t>(e.who)] = at;
+  struct Place {
+    std::int32_t bucket = -1;  // -1: not queued
+    std::int32_t slot = 0;     // in the bucket
+  };
+  std::int32_t bucket_of(double t) const {
+    const double b = t * inv_width_;
+    return b < static_cast<double>(last_) ? static_cast<std::int32_t>(b) : last_;
   }
+  const std::vector<Entry>& current() const { return buckets_[static_cast<std::size_t>(current_)]; }
+  void place(std::int32_t bucket, std::int32_t slot, const Entry& e) {
+    buckets_[static_cast<std::size_t>(bucket)][static_cast<std::size_t>(slot)] = e;
+    place_[e.who] = {bucket, slot};
+  }
+  void clear();
+  void distribute();
+  void insert(const Entry& e);
+  void remove(std::int32_t i);
+  void settle();
+  // The current bucket as a heap.
+  void heapify();
   void sift_up(std::int32_t at);
   void sift_down(std::int32_t at);
-  void erase(std::int32_t at);
 
-  double horizon_ = -1.0 / 0.0;
-  std::vector<Entry> heap_;
-  std::vector<std::int32_t> pos_;  // index in heap_, or -1
+  double horizon_ = -1.0 / 0.0, inv_width_ = 0;
+  std::int32_t last_ = 0;  // the last bucket
+  std::int32_t current_ =
+      0;  // the earliest bucket with events (or the last); those before are empty
+  std::size_t size_ = 0;
+  std::vector<std::vector<Entry>> buckets_;
+  std::vector<Place> place_;    // per particle
+  std::vector<Entry> scratch_;  // of fill()
 };
 
 }  // namespace sfb::dpm
