@@ -103,8 +103,8 @@ class HardSphereSolver final : public ParticleCollisions {
   const HardSphereCounters& counters() const { return counters_; }
   Vec3 wall_impulse() const { return wall_impulse_; }  // total given by the walls, N s
   double cell_width() const;                           // m, the narrowest of the search's cells
-  // The largest overlap of any listed pair or particle and wall, as a fraction of the smaller
-  // radius (0 if none), in the current state.
+  // The largest overlap of any pair or particle and wall, as a fraction of the smaller radius
+  // (0 if none), in the caller's current state (found on cells of its own).
   double worst_overlap() const;
   void set_observer(std::function<void(const CollisionEvent&)> observer) {
     observer_ = std::move(observer);
