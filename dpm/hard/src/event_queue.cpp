@@ -37,13 +37,12 @@ void EventQueue::distribute() {
   size_ = scratch_.size();
   scratch_.clear();
   current_ = 0;
-  settle();
-  heapify();
+  advance();
 }
 
-// On to the earliest bucket with events (a bucket that was not current is unsorted).
-void EventQueue::settle() {
-  if (!buckets_[static_cast<std::size_t>(current_)].empty() || current_ == last_) return;
+// On to the earliest bucket with events (or the last), made a heap: a bucket that was not
+// current is unsorted.
+void EventQueue::advance() {
   while (current_ < last_ && buckets_[static_cast<std::size_t>(current_)].empty()) ++current_;
   heapify();
 }
@@ -100,7 +99,7 @@ void EventQueue::remove(std::int32_t i) {
         sift_down(p.slot);
     }
   }
-  if (p.bucket == current_) settle();
+  if (p.bucket == current_ && bucket.empty()) advance();
 }
 
 void EventQueue::heapify() {

@@ -33,9 +33,9 @@ int CellGrid::index(Vec3 x, int axis) const {
   return u >= 1 ? static_cast<int>(std::min(u, n[axis] - 1.0)) : 0;  // NaN: 0
 }
 
-void CellLists::build(const std::vector<Vec3>& x, const BoxWalls& box, double min_width) {
+void CellLists::build(const std::vector<Vec3>& x, const CellGrid& grid) {
   const std::size_t n = x.size();
-  grid_ = CellGrid::cover(box, min_width, n);
+  grid_ = grid;
   place_.resize(n);
   std::vector<std::int32_t> members(grid_.cells(), 0);
   std::int32_t fullest = 0;

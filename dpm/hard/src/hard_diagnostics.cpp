@@ -66,7 +66,7 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
 double HardSphereSolver::worst_overlap() const {
   double worst = 0;
   CellLists cells;
-  cells.build(p_.position, box_, min_cell_width());
+  cells.build(p_.position, CellGrid::cover(box_, min_cell_width(), p_.size()));
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const Vec3 x = p_.position[i];
     const double r = p_.radius[i];

@@ -116,7 +116,7 @@ void HardSphereSolver::check_start() const {
     }
   }
   CellLists cells;
-  cells.build(p_.position, box_, min_cell_width());
+  cells.build(p_.position, CellGrid::cover(box_, min_cell_width(), n));
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
     const std::int32_t* around = cells.around(static_cast<std::int32_t>(i), count);
@@ -166,9 +166,8 @@ double HardSphereSolver::cell_width() const {
 // Sorts the particles by cell, builds the cells and sizes every per-particle array.
 void HardSphereSolver::setup() {
   const std::size_t n = p_.size();
-  const double width = min_cell_width();
-  // Sort by cell (x slowest), keeping each cell's order.
-  const CellGrid grid = CellGrid::cover(box_, width, n);
+  // Sort by cell of the search's grid (x slowest), keeping each cell's order.
+  const CellGrid grid = CellGrid::cover(box_, min_cell_width(), n);
   std::vector<std::int32_t> key(n);
   for (std::size_t i = 0; i < n; ++i) key[i] = grid.cell_of(p_.position[i]);
   std::vector<std::int32_t> start(grid.cells() + 1, 0);
@@ -185,7 +184,7 @@ void HardSphereSolver::setup() {
 
   f_.resize(n);
   for (std::size_t i = 0; i < n; ++i) f_[i] = {p_.position[i], 0.0, p_.velocity[i], p_.radius[i]};
-  cells_.build(p_.position, box_, width);
+  cells_.build(p_.position, grid);
   event_.assign(n, {INFINITY, kNoEvent, 0, 0});
   body_.resize(n);
   for (std::size_t i = 0; i < n; ++i)

@@ -62,7 +62,7 @@ TEST(HardCells, NeighboursAndPairsMatchBruteForce) {
   std::vector<Vec3> x(600);
   for (Vec3& p : x) p = {0.02 * u(rng), 0.01 * u(rng), 0.03 * u(rng)};
   CellLists cells;
-  cells.build(x, box, 2.5e-3);
+  cells.build(x, CellGrid::cover(box, 2.5e-3, x.size()));
   const auto n = static_cast<std::int32_t>(x.size());
   EXPECT_GE(cells.grid().width.x, 2.5e-3);
   for (std::int32_t i = 0; i < n; i += 7) expect_around(cells, i, n);

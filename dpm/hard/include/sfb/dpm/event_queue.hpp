@@ -70,7 +70,7 @@ class EventQueue {
   void distribute();
   void insert(const Entry& e);
   void remove(std::int32_t i);
-  void settle();
+  void advance();
   // The current bucket as a heap.
   void heapify();
   void sift_up(std::int32_t at);

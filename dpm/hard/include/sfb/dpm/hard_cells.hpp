@@ -37,9 +37,9 @@ struct CellGrid {
 
 class CellLists {
  public:
-  // Cells at least `min_width` wide over `box`, particle i in the cell x[i] falls in. Fastest
-  // when the particles are sorted by that cell.
-  void build(const std::vector<Vec3>& x, const BoxWalls& box, double min_width);
+  // The cells of `grid` (CellGrid::cover), particle i in the cell x[i] falls in. Fastest when
+  // the particles are sorted by that cell.
+  void build(const std::vector<Vec3>& x, const CellGrid& grid);
   const CellGrid& grid() const { return grid_; }
   // Particle i's cell along `axis`.
   int index(std::int32_t i, int axis) const {
