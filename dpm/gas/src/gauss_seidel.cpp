@@ -15,21 +15,29 @@ constexpr int kRecord = 8;
 struct Rows {
   const double* c;  // kRecord per row
   long s1, s2;      // strides along y and z
+  long line;        // rows per line along x (= s1)
 };
 
-// b_r - A_r x, summed in column order (the bits of the compressed row's product). The y
-// terms are compiled out for one-deep grids (their coefficients are all zero).
-template <bool Y>
+// b_r - A_r x. The term of the neighbour updated just before r comes last (x[r - 1] in the
+// forward sweep, x[r + 1] in the backward one): the chain from one update to the next is then
+// one product and one difference instead of five differences. The y terms are compiled out
+// for one-deep grids (their coefficients are all zero).
+template <bool Y, int Dir>
 inline double row_residual(const Rows& m, const double* b, const double* x, long r) {
   const double* c = m.c + kRecord * r;
   double s = b[r];
   s -= c[0] * x[r - m.s2];
   if constexpr (Y) s -= c[1] * x[r - m.s1];
-  s -= c[2] * x[r - 1];
   s -= c[3] * x[r];
-  s -= c[4] * x[r + 1];
   if constexpr (Y) s -= c[5] * x[r + m.s1];
   s -= c[6] * x[r + m.s2];
+  if constexpr (Dir > 0) {
+    s -= c[4] * x[r + 1];
+    s -= c[2] * x[r - 1];
+  } else {
+    s -= c[2] * x[r - 1];
+    s -= c[4] * x[r + 1];
+  }
   return s;
 }
 
@@ -37,22 +45,76 @@ template <bool Y>
 double residual_squared(const Rows& m, const double* b, const double* x, long n) {
   double sum = 0;
   for (long r = 0; r < n; ++r) {
-    const double s = row_residual<Y>(m, b, x, r);
+    const double s = row_residual<Y, 1>(m, b, x, r);
     sum += s * s;
   }
   return sum;
 }
 
-// x_r += (b_r - A_r x) / a_rr, forward then backward.
+// Lines along x interleaved in a sweep: line q of a group of kLines is at position t - q
+// when line 0 is at t. A row's updated neighbours across lines (-y, -z in the forward sweep)
+// are at its own position on earlier lines, which are ahead, and its old ones on later lines,
+// which are behind: the same updates in the same order of dependence as row by row, so the
+// same bits, with kLines independent chains for the processor to overlap.
+constexpr int kLines = 4;
+
+// x_r += d_r = (b_r - A_r x) / a_rr over all rows, forward (Dir = 1) or backward (Dir = -1);
+// the backward sweep keeps each d_r in `delta`.
+template <bool Y, int Dir>
+void sweep(const Rows& m, const double* b, double* x, double* delta, long n) {
+  auto update = [&](long r) {
+    const double d = row_residual<Y, Dir>(m, b, x, r) * m.c[kRecord * r + 7];
+    x[r] += d;
+    if constexpr (Dir < 0) delta[r] = d;
+  };
+  const long len = m.line, lines = n / len;
+  long done = 0;  // lines swept, from the start (forward) or the end (backward)
+  for (; done + kLines <= lines; done += kLines)
+    for (long t = 0; t < len + kLines - 1; ++t)
+      for (int q = 0; q < kLines; ++q) {
+        const long i = t - q;
+        if (i < 0 || i >= len) continue;
+        if constexpr (Dir > 0)
+          update((done + q) * len + i);
+        else
+          update((lines - 1 - done - q) * len + (len - 1 - i));
+      }
+  for (; done < lines; ++done)
+    for (long i = 0; i < len; ++i) {
+      if constexpr (Dir > 0)
+        update(done * len + i);
+      else
+        update((lines - 1 - done) * len + (len - 1 - i));
+    }
+}
+
+// ||b - A x||^2 after a backward sweep, from its updates d: row r's residual was zero when r
+// was updated (to round-off), then its neighbours below (r - 1, r - s1, r - s2) moved by
+// their d, so it is -(c_-x d_{r-1} + c_-y d_{r-s1} + c_-z d_{r-s2}). Three terms instead of
+// seven, and no further pass over x.
 template <bool Y>
-void symmetric_sweep(const Rows& m, const double* b, double* x, long n) {
-  for (long r = 0; r < n; ++r) x[r] += row_residual<Y>(m, b, x, r) * m.c[kRecord * r + 7];
-  for (long r = n - 1; r >= 0; --r) x[r] += row_residual<Y>(m, b, x, r) * m.c[kRecord * r + 7];
+double residual_squared_after(const Rows& m, const double* delta, long n) {
+  double sum = 0;
+  for (long r = 0; r < n; ++r) {
+    const double* c = m.c + kRecord * r;
+    double s = c[0] * delta[r - m.s2] + c[2] * delta[r - 1];
+    if constexpr (Y) s += c[1] * delta[r - m.s1];
+    sum += s * s;
+  }
+  return sum;
+}
+
+// A symmetric sweep; returns ||b - A x||^2 after it.
+template <bool Y>
+double symmetric_sweep(const Rows& m, const double* b, double* x, double* delta, long n) {
+  sweep<Y, 1>(m, b, x, nullptr, n);
+  sweep<Y, -1>(m, b, x, delta, n);
+  return residual_squared_after<Y>(m, delta, n);
 }
 
 template <bool Y>
-GaussSeidelResult solve(const Rows& m, const double* b, double* x, long n, double tolerance,
-                        int max_sweeps, double slow) {
+GaussSeidelResult solve(const Rows& m, const double* b, double* x, double* delta, long n,
+                        double tolerance, int max_sweeps, double slow) {
   double b2 = 0;
   for (long r = 0; r < n; ++r) b2 += b[r] * b[r];
   GaussSeidelResult res;
@@ -65,9 +127,8 @@ GaussSeidelResult solve(const Rows& m, const double* b, double* x, long n, doubl
       return res;
     }
     if (res.sweeps >= max_sweeps) return res;
-    symmetric_sweep<Y>(m, b, x, n);
+    const double r2_new = symmetric_sweep<Y>(m, b, x, delta, n);
     ++res.sweeps;
-    const double r2_new = residual_squared<Y>(m, b, x, n);
     const bool too_slow = !(r2_new <= slow * slow * r2);  // or not finite
     r2 = r2_new;
     if (too_slow && r2 > limit) {  // leave it to the caller
@@ -84,12 +145,15 @@ GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, cons
   const long n = static_cast<long>(M.A.rows());
   const long s1 = dims[0], s2 = static_cast<long>(dims[0]) * dims[1];
   const double* val = M.A.valuePtr();
-  // The rows as records, x with a plane of zeros on either side (so no bounds tests).
-  thread_local std::vector<double> rows, padded;
+  // The rows as records; x and the updates with a plane of zeros on either side (so no bounds
+  // tests).
+  thread_local std::vector<double> rows, padded, padded_delta;
   rows.resize(static_cast<std::size_t>(kRecord * n));
-  padded.resize(static_cast<std::size_t>(n + 2 * s2));
-  std::fill(padded.begin(), padded.begin() + s2, 0.0);
-  std::fill(padded.end() - s2, padded.end(), 0.0);
+  for (auto* v : {&padded, &padded_delta}) {
+    v->resize(static_cast<std::size_t>(n + 2 * s2));
+    std::fill(v->begin(), v->begin() + s2, 0.0);
+    std::fill(v->end() - s2, v->end(), 0.0);
+  }
   static constexpr int kColumnOrder[7] = {5, 3, 1, 0, 2, 4, 6};  // record position -> slot
   for (long r = 0; r < n; ++r) {
     double* c = rows.data() + kRecord * r;
@@ -102,10 +166,11 @@ GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, cons
   }
   double* xp = padded.data() + s2;
   std::copy(x, x + n, xp);
-  const Rows m{rows.data(), s1, s2};
+  const Rows m{rows.data(), s1, s2, s1};
+  double* delta = padded_delta.data() + s2;
   const GaussSeidelResult res = dims[1] > 1
-                                    ? solve<true>(m, b, xp, n, tolerance, max_sweeps, slow)
-                                    : solve<false>(m, b, xp, n, tolerance, max_sweeps, slow);
+                                    ? solve<true>(m, b, xp, delta, n, tolerance, max_sweeps, slow)
+                                    : solve<false>(m, b, xp, delta, n, tolerance, max_sweeps, slow);
   std::copy(xp, xp + n, x);
   return res;
 }
