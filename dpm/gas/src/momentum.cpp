@@ -45,24 +45,36 @@ int GasSolver::Impl::solve_momentum(int a) {
 // corrected so far: u += (b(p) - A u) / a_P, where b(p) = b(p^n) - eps_f A (dp_hi - dp_lo) and
 // dp = p - p^n. A fixed point of the step then satisfies the momentum equation exactly, and
 // the sweep is stable for any ratio of neighbour to diagonal coefficients (a_P >= sum a_nb).
+// The residuals of all faces come from the old u (kept in sweep_residual), so the faces can be
+// shared between the threads in any way; each row's product sums its entries in column order
+// from zero (the bits of Eigen's row-major product).
 void GasSolver::Impl::momentum_sweep(int a) {
   const StaggeredGrid& g = grid;
-  Eigen::Map<Eigen::VectorXd> u(s.velocity[a].data(), static_cast<long>(s.velocity[a].size()));
-  sweep_residual[a] = momentum_rhs[a] - momentum[a].A * u;
-  const double A = g.face_area(a);
-  const double* val = momentum[a].A.valuePtr();
-  const long nf = static_cast<long>(u.size());
-#pragma omp parallel for schedule(static) if (nf > kParallelMin)
-  for (long fl = 0; fl < nf; ++fl) {
-    const std::size_t f = static_cast<std::size_t>(fl);
-    const FaceKind k = face_kind[a][f];
-    if (!is_unknown(k)) continue;
-    const Int3 P = g.face_coords(a, f);
-    const std::size_t lo = g.cell(shifted(P, a, -1));
-    const double dp_hi =
-        k == FaceKind::outlet ? 0.0 : s.pressure[g.cell(P)] - step_pressure[g.cell(P)];
-    const double dp = dp_hi - (s.pressure[lo] - step_pressure[lo]);
-    u[fl] += (sweep_residual[a][fl] - eps_face[a][f] * A * dp) / val[momentum[a].slot[f][0]];
+  double* u = s.velocity[a].data();
+  const long nf = static_cast<long>(s.velocity[a].size());
+  Eigen::VectorXd& res = sweep_residual[a];
+  res.resize(nf);
+  const detail::SparseMatrix& M = momentum[a].A;
+  const double* val = M.valuePtr();
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* rhs = momentum_rhs[a].data();
+  const bool parallel = nf > kParallelMin;
+#pragma omp parallel if (parallel)
+  {
+#pragma omp for schedule(static)
+    for (long f = 0; f < nf; ++f) {
+      double Au = 0;
+      for (int p = outer[f]; p < outer[f + 1]; ++p) Au += val[p] * u[inner[p]];
+      res[f] = rhs[f] - Au;
+    }
+    const double A = g.face_area(a);
+    const double* p = s.pressure.data();
+    const double* pn = step_pressure.data();
+    for_each_unknown_face(a, [&](long f, long lo, long hi) {
+      const double dp = (hi < 0 ? 0.0 : p[hi] - pn[hi]) - (p[lo] - pn[lo]);
+      u[f] += (res[f] - eps_face[a][f] * A * dp) / val[momentum[a].slot[f][0]];
+    });
   }
 }
 

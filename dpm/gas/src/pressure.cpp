@@ -115,6 +115,7 @@ void GasSolver::Impl::apply_pressure_correction() {
   const StaggeredGrid& g = grid;
   const double psi = gas.compressibility();
   const long nc = static_cast<long>(g.cells());
+#pragma omp parallel for schedule(static) if (nc > kParallelMin)
   for (long c = 0; c < nc; ++c) {
     s.pressure[c] += pressure_correction[c];
     if (gas.compressible) s.density[c] = psi * s.pressure[c];
@@ -122,25 +123,13 @@ void GasSolver::Impl::apply_pressure_correction() {
   for (int a = 0; a < 3; ++a) {
     if (!has_unknowns[a]) continue;
     const double A = g.face_area(a);
-    const Int3 fd = g.face_dims(a);
-    const long nf = static_cast<long>(g.faces(a));
-    const long cs = a == 0 ? 1 : a == 1 ? g.n(0) : static_cast<long>(g.n(0)) * g.n(1);
-#pragma omp parallel for schedule(static) if (nf > kParallelMin)
-    for (long k = 0; k < fd[2]; ++k)
-      for (int j = 0; j < fd[1]; ++j)
-        for (int i = 0; i < fd[0]; ++i) {
-          const long f = i + static_cast<long>(fd[0]) * (j + static_cast<long>(fd[1]) * k);
-          const FaceKind kind = face_kind[a][f];
-          if (!is_unknown(kind)) continue;
-          Int3 lo{i, j, static_cast<int>(k)};
-          --lo[a];
-          const long clo =
-              lo[0] + static_cast<long>(g.n(0)) * (lo[1] + static_cast<long>(g.n(1)) * lo[2]);
-          const double p_hi = kind == FaceKind::outlet ? 0.0 : pressure_correction[clo + cs];
-          const double dp = p_hi - pressure_correction[clo];
-          s.velocity[a][f] -= eps_face[a][f] * A / a_c[a][f] * dp;
-          s.mass_flux[a][f] -= coef[a][f] * dp;
-        }
+    const double* pc = pressure_correction.data();
+#pragma omp parallel if (static_cast <long>(g.faces(a)) > kParallelMin)
+    for_each_unknown_face(a, [&](long f, long lo, long hi) {
+      const double dp = (hi < 0 ? 0.0 : pc[hi]) - pc[lo];
+      s.velocity[a][f] -= eps_face[a][f] * A / a_c[a][f] * dp;
+      s.mass_flux[a][f] -= coef[a][f] * dp;
+    });
   }
 }
 

@@ -365,7 +365,8 @@ StepReport GasSolver::step(const GasSources& sources) {
   for (int corrector = 1; corrector <= m.opt.correctors; ++corrector) {
     t0 = Clock::now();
     if (corrector > 1) {
-      for_each_momentum_axis(m.has_unknowns, [&](int a) { m.momentum_sweep(a); });
+      for (int a = 0; a < 3; ++a)
+        if (m.has_unknowns[a]) m.momentum_sweep(a);
       if (m.gas.compressible) m.interpolate_to_faces();  // densities changed
     }
     const double scale = m.assemble_pressure();

@@ -87,6 +87,28 @@ struct GasSolver::Impl {
   void apply_pressure_correction();
   void check_state() const;
 
+  // f(face, low cell, high cell or -1 beyond the outlet) for every unknown face of axis a,
+  // as an orphaned `omp for`: its rows are shared between the threads of an enclosing parallel
+  // region, and run on the calling thread outside one.
+  template <class F>
+  void for_each_unknown_face(int a, F&& f) const {
+    const Int3 fd = grid.face_dims(a), n = grid.counts();
+    const long cs = a == 0 ? 1 : a == 1 ? n[0] : static_cast<long>(n[0]) * n[1];
+#pragma omp for schedule(static)
+    for (long k = 0; k < fd[2]; ++k)
+      for (int j = 0; j < fd[1]; ++j)
+        for (int i = 0; i < fd[0]; ++i) {
+          const long face = i + static_cast<long>(fd[0]) * (j + static_cast<long>(fd[1]) * k);
+          const FaceKind kind = face_kind[a][face];
+          if (!is_unknown(kind)) continue;
+          Int3 lo{i, j, static_cast<int>(k)};
+          --lo[a];
+          const long clo =
+              lo[0] + static_cast<long>(n[0]) * (lo[1] + static_cast<long>(n[1]) * lo[2]);
+          f(face, clo, kind == FaceKind::outlet ? -1L : clo + cs);
+        }
+  }
+
   std::string where_cell(const Int3& c) const;
   std::string where_face(int axis, const Int3& f) const;
   std::string when() const;  // "step N (t = ... s)" of the step being computed
