@@ -108,6 +108,7 @@ void GasSolver::Impl::classify_faces() {
     face_kind[a].assign(nf, FaceKind::interior);
     face_section[a].assign(nf, -1);
     has_unknowns[a] = false;
+    prescribed_faces[a].clear();
     for (std::size_t f = 0; f < nf; ++f) {
       const Int3 hi = grid.face_coords(a, f);
       const Int3 lo = shifted(hi, a, -1);
@@ -129,6 +130,7 @@ void GasSolver::Impl::classify_faces() {
           face_kind[a][f] = FaceKind::wall;
           break;
       }
+      if (!is_unknown(face_kind[a][f])) prescribed_faces[a].push_back(f);
     }
   }
 }
@@ -159,7 +161,7 @@ void GasSolver::Impl::build_patterns() {
 
 void GasSolver::Impl::set_boundary_velocities(double t) {
   for (int a = 0; a < 3; ++a)
-    for (std::size_t f = 0; f < grid.faces(a); ++f) {
+    for (const std::size_t f : prescribed_faces[a]) {
       const FaceKind k = face_kind[a][f];
       if (k == FaceKind::wall) s.velocity[a][f] = 0;
       if (k == FaceKind::inflow) {
@@ -342,6 +344,7 @@ StepReport GasSolver::step(const GasSources& sources) {
   m.interpolate_to_faces();
   for (int a = 0; a < 3; ++a) {
     const long nf = static_cast<long>(g.faces(a));
+#pragma omp parallel for schedule(static) if (nf > kParallelMin)
     for (long f = 0; f < nf; ++f) m.erho_face_old[a][f] = m.eps_face[a][f] * m.rho_face[a][f];
   }
   m.s.porosity = sources.porosity;
@@ -381,7 +384,33 @@ StepReport GasSolver::step(const GasSources& sources) {
   }
 
   t0 = Clock::now();
-  m.check_state();
+  // The largest speed per axis and a look for trouble, in parallel; trouble is then found again
+  // and named by check_state (max is exact, so the order of the faces does not matter).
+  bool trouble = false;
+  const long nc = static_cast<long>(g.cells());
+  const double* p = m.s.pressure.data();
+  const bool need_positive = m.gas.compressible;
+#pragma omp parallel for schedule(static) reduction(|| : trouble) if (nc > kParallelMin)
+  for (long c = 0; c < nc; ++c)
+    if (!std::isfinite(p[c]) || (need_positive && !(p[c] > 0))) trouble = true;
+  for (int a = 0; a < 3; ++a) {
+    const double* u = m.s.velocity[a].data();
+    const long nf = static_cast<long>(g.faces(a));
+    const double limit = m.opt.max_velocity;
+    double top = 0;
+#pragma omp parallel for schedule(static) reduction(max    \
+                                                    : top) \
+    reduction(||                                           \
+              : trouble) if (nf > kParallelMin)
+    for (long f = 0; f < nf; ++f) {
+      const double speed = std::abs(u[f]);
+      if (!(speed <= limit)) trouble = true;  // or not finite
+      top = std::max(top, speed);
+    }
+    rep.max_speed = std::max(rep.max_speed, top);
+    rep.max_courant = std::max(rep.max_courant, top * dt / g.h(a));
+  }
+  if (trouble) m.check_state();  // throws
   // Mass balance of the step with the stored fluxes.
   const double V = g.cell_volume();
   for (std::size_t f = 0; f < g.faces(2); ++f) {
@@ -396,11 +425,6 @@ StepReport GasSolver::step(const GasSources& sources) {
   }
   rep.mass_change = new_mass - old_mass;
   rep.balance_error = rep.mass_change - (rep.mass_in - rep.mass_out);
-  for (int a = 0; a < 3; ++a)
-    for (double u : m.s.velocity[a]) {
-      rep.max_speed = std::max(rep.max_speed, std::abs(u));
-      rep.max_courant = std::max(rep.max_courant, std::abs(u) * dt / g.h(a));
-    }
   m.porosity_old = m.s.porosity;
   m.time = t_new;
   ++m.steps;

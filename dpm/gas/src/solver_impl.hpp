@@ -38,6 +38,7 @@ struct GasSolver::Impl {
   CellFlags flags;
   std::array<std::vector<FaceKind>, 3> face_kind;
   std::array<std::vector<int>, 3> face_section;  // inflow section of an inflow face, else -1
+  std::array<std::vector<std::size_t>, 3> prescribed_faces;  // the wall and inflow faces
   // Per unknown face, what lies beyond each side s = 2 axis + (side > 0) of its control volume
   // where that is a boundary: bit s a no-slip wall or inflow (tangential velocity 0), bit 6 + s
   // the outlet (stress-free). Fixed by the boundaries; read by the momentum assembly.
