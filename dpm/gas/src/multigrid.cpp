@@ -10,6 +10,11 @@ namespace sfb::dpm::detail {
 namespace {
 
 constexpr std::size_t kCoarsest = 64;  // cells solved directly
+// A level's smoothing and restriction share their planes between the threads from this many
+// cells: they are a few times dearer per cell than the loops of parallel.hpp's threshold, so
+// the coarse levels of both benchmark grids (1,500 and 3,850 cells) pay for the start-up
+// (3-D: 3.89 -> 3.66 ms per step in the pressure solve, best of three on two threads).
+constexpr long kLevelParallelMin = 1500;
 
 // The stencil loops, with the y couplings compiled out for one-cell-deep (pseudo-2D) grids.
 // Strides along x, y, z: 1, s1, s2; couplings o[a][p] between p and p + stride_a.
@@ -39,7 +44,7 @@ double apply_dot(const Stencil& st, const double* diag, const double* v, double*
 template <bool Y>
 void half_sweep(const Stencil& st, Int3 n, const double* b, const double* inv, double* x,
                 int colour, bool first) {
-  const bool parallel = static_cast<long>(n[0]) * n[1] * n[2] >= kParallelMin;
+  const bool parallel = static_cast<long>(n[0]) * n[1] * n[2] >= kLevelParallelMin;
 #pragma omp parallel for schedule(static) if (parallel)
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j) {
@@ -200,7 +205,7 @@ void MultigridCg::vcycle(int l) {
   // in increasing order (the bits of the plain loop, for any thread count).
   Level& C = store_[l + 1];
   const int* parent = L.parent.data();
-  const bool parallel = static_cast<long>(L.cells) >= kParallelMin;
+  const bool parallel = static_cast<long>(L.cells) >= kLevelParallelMin;
   const int per_plane = L.coarsen[2] ? 2 : 1;
   const long coarse_plane = static_cast<long>(C.n[0]) * C.n[1];
 #pragma omp parallel for schedule(static) if (parallel)
