@@ -127,8 +127,11 @@ GaussSeidelResult solve(const Rows& m, const double* b, double* x, double* delta
       return res;
     }
     if (res.sweeps >= max_sweeps) return res;
-    const double r2_new = symmetric_sweep<Y>(m, b, x, delta, n);
+    double r2_new = symmetric_sweep<Y>(m, b, x, delta, n);
     ++res.sweeps;
+    // The estimate leaves out each row's own round-off (~eps a_rr |x_r|), which matters only
+    // near a tolerance that small: convergence is confirmed with the full residual.
+    if (r2_new <= limit) r2_new = residual_squared<Y>(m, b, x, n);
     const bool too_slow = !(r2_new <= slow * slow * r2);  // or not finite
     r2 = r2_new;
     if (too_slow && r2 > limit) {  // leave it to the caller

@@ -404,7 +404,7 @@ StepReport GasSolver::step(const GasSources& sources) {
               : trouble) if (nf > kParallelMin)
     for (long f = 0; f < nf; ++f) {
       const double speed = std::abs(u[f]);
-      if (!(speed <= limit)) trouble = true;  // or not finite
+      if (!std::isfinite(speed) || speed > limit) trouble = true;
       top = std::max(top, speed);
     }
     rep.max_speed = std::max(rep.max_speed, top);

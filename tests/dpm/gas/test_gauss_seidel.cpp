@@ -104,7 +104,9 @@ TEST_P(GaussSeidel, ConvergesToTheDirectSolution) {
   EXPECT_LE((x - direct).norm(), 1e-10 * direct.norm());
 }
 
-// Lines not a multiple of the interleaving (4), one-deep and 3-D grids, one line.
+// Lines not a multiple of the interleaving (4), one-deep and 3-D grids, one line, one plane,
+// lines of one row.
 INSTANTIATE_TEST_SUITE_P(Grids, GaussSeidel,
                          ::testing::Values(Int3{6, 1, 9}, Int3{5, 3, 7}, Int3{4, 4, 4},
-                                           Int3{7, 1, 1}, Int3{3, 2, 2}));
+                                           Int3{7, 1, 1}, Int3{3, 2, 2}, Int3{5, 6, 1},
+                                           Int3{1, 5, 3}));
