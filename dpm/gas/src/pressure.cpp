@@ -124,7 +124,8 @@ void GasSolver::Impl::apply_pressure_correction() {
     if (!has_unknowns[a]) continue;
     const double A = g.face_area(a);
     const double* pc = pressure_correction.data();
-#pragma omp parallel if (static_cast <long>(g.faces(a)) > kParallelMin)
+    const long nf = static_cast<long>(g.faces(a));
+#pragma omp parallel if (nf > kParallelMin)
     for_each_unknown_face(a, [&](long f, long lo, long hi) {
       const double dp = (hi < 0 ? 0.0 : pc[hi]) - pc[lo];
       s.velocity[a][f] -= eps_face[a][f] * A / a_c[a][f] * dp;

@@ -398,10 +398,7 @@ StepReport GasSolver::step(const GasSources& sources) {
     const long nf = static_cast<long>(g.faces(a));
     const double limit = m.opt.max_velocity;
     double top = 0;
-#pragma omp parallel for schedule(static) reduction(max    \
-                                                    : top) \
-    reduction(||                                           \
-              : trouble) if (nf > kParallelMin)
+#pragma omp parallel for reduction(max : top) reduction(|| : trouble) if (nf > kParallelMin)
     for (long f = 0; f < nf; ++f) {
       const double speed = std::abs(u[f]);
       if (!std::isfinite(speed) || speed > limit) trouble = true;
