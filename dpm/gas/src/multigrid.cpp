@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "parallel.hpp"
 
 namespace sfb::dpm::detail {
@@ -11,9 +15,11 @@ namespace {
 
 constexpr std::size_t kCoarsest = 64;  // cells solved directly
 // A level's smoothing and restriction share their planes between the threads from this many
-// cells: they are a few times dearer per cell than the loops of parallel.hpp's threshold, so
-// the coarse levels of both benchmark grids (1,500 and 3,850 cells) pay for the start-up
-// (3-D: 3.89 -> 3.66 ms per step in the pressure solve, best of three on two threads).
+// cells; smaller levels run the rest of the cycle on one thread. They are a few times dearer
+// per cell than the loops of parallel.hpp's threshold, so the coarse levels of both benchmark
+// grids (1,500 and 3,850 cells) pay for the barrier after each share (3-D: 3.89 -> 3.66 ms per
+// step in the pressure solve, best of three on two threads; with one parallel region per
+// solve, thresholds from 400 to 4,000 differ by less than the machine's noise).
 constexpr long kLevelParallelMin = 1500;
 
 // The stencil loops, with the y couplings compiled out for one-cell-deep (pseudo-2D) grids.
@@ -31,9 +37,50 @@ struct Stencil {
   }
 };
 
+}  // namespace
+
+// The CG solve runs in one parallel region: a parallel loop's start-up costs about 1 µs on two
+// cores, a barrier about 0.4 µs, and an iteration has some 20 loops. Inside it a SolveTeam gives
+// each thread its static share of a loop, then waits at a barrier; outside it (`on` false) the
+// loops run whole. All loops are elementwise or fixed-order sums: the same bits on any team.
+struct SolveTeam {
+  bool on = false;
+  std::array<std::array<double, kSumBlocks>, 2>* parts = nullptr;  // shared partial sums
+  int turn = 0;  // this thread's count of sums, mod 2
+
+  template <class F>
+  void share(long n, F&& body) {
+#ifdef _OPENMP
+    if (on) {
+      const long t = omp_get_thread_num(), T = omp_get_num_threads();
+      body(n * t / T, n * (t + 1) / T);
+#pragma omp barrier
+      return;
+    }
+#endif
+    body(0L, n);
+  }
+
+  // sum_{p < n} f(p) in fixed_order_sum's order (f may write element p). The two buffers
+  // alternate: a thread may start the next sum while another still reads this one's parts.
+  template <class F>
+  double sum(long n, F&& f) {
+    auto& part = (*parts)[turn ^= 1];
+    share(kSumBlocks, [&](long b0, long b1) {
+      for (long blk = b0; blk < b1; ++blk) part[blk] = block_sum(n, blk, f);
+    });
+    double total = 0;
+    for (double v : part) total += v;
+    return total;
+  }
+};
+
+namespace {
+
 template <bool Y>
-double apply_dot(const Stencil& st, const double* diag, const double* v, double* out, long n) {
-  return fixed_order_sum(n, n >= kParallelMin, [&](long p) {
+double apply_dot(SolveTeam& team, const Stencil& st, const double* diag, const double* v,
+                 double* out, long n) {
+  return team.sum(n, [&](long p) {
     out[p] = diag[p] * v[p] - st.neighbours<Y>(v, p);
     return v[p] * out[p];
   });
@@ -42,18 +89,18 @@ double apply_dot(const Stencil& st, const double* diag, const double* v, double*
 // One colour of red-black Gauss-Seidel; `first` starts from x = 0 (the other colour unread).
 // A colour's cells read only the other colour's: rows in any order give the same bits.
 template <bool Y>
-void half_sweep(const Stencil& st, Int3 n, const double* b, const double* inv, double* x,
-                int colour, bool first) {
-  const bool parallel = static_cast<long>(n[0]) * n[1] * n[2] >= kLevelParallelMin;
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j) {
-      const long row = j * st.s1 + k * st.s2;
-      for (int i = (colour + j + k) & 1; i < n[0]; i += 2) {
-        const long p = row + i;
-        x[p] = first ? b[p] * inv[p] : (b[p] + st.neighbours<Y>(x, p)) * inv[p];
+void half_sweep(SolveTeam& team, const Stencil& st, Int3 n, const double* b, const double* inv,
+                double* x, int colour, bool first) {
+  team.share(n[2], [&](long k0, long k1) {
+    for (long k = k0; k < k1; ++k)
+      for (int j = 0; j < n[1]; ++j) {
+        const long row = j * st.s1 + k * st.s2;
+        for (long i = (colour + j + k) & 1; i < n[0]; i += 2) {
+          const long p = row + i;
+          x[p] = first ? b[p] * inv[p] : (b[p] + st.neighbours<Y>(x, p)) * inv[p];
+        }
       }
-    }
+  });
 }
 
 }  // namespace
@@ -177,10 +224,18 @@ constexpr int kCoarseSweeps = 2;
 // x = V(b) from x = 0: (red then black) x sweeps, the coarse correction, (black then red) x
 // sweeps: symmetric, so a fixed SPD preconditioner for CG. After a black half sweep the black
 // cells' residual is zero, so only the red cells' residual is computed and restricted.
-void MultigridCg::vcycle(int l) {
+void MultigridCg::vcycle(int l, SolveTeam& team) {
   Level& L = store_[l];
   double* x = L.x();
   if (l + 1 == levels_) {
+    if (team.on) {  // only when no axis could be coarsened
+#pragma omp single
+      {
+        SolveTeam alone;
+        vcycle(l, alone);
+      }
+      return;
+    }
     const long n = static_cast<long>(L.cells);
     coarse_b_ = Eigen::Map<const Eigen::VectorXd>(L.b.data(), n);
     Eigen::Map<Eigen::VectorXd>(x, n) = coarsest_.solve(coarse_b_);
@@ -192,9 +247,9 @@ void MultigridCg::vcycle(int l) {
   const double* inv = L.inv_diag.data();
   auto half = [&](int colour, bool first) {
     if (Y)
-      half_sweep<true>(st, L.n, b, inv, x, colour, first);
+      half_sweep<true>(team, st, L.n, b, inv, x, colour, first);
     else
-      half_sweep<false>(st, L.n, b, inv, x, colour, first);
+      half_sweep<false>(team, st, L.n, b, inv, x, colour, first);
   };
   const int sweeps = l == 0 ? kFineSweeps : kCoarseSweeps;
   for (int s = 0; s < sweeps; ++s) {
@@ -205,27 +260,36 @@ void MultigridCg::vcycle(int l) {
   // in increasing order (the bits of the plain loop, for any thread count).
   Level& C = store_[l + 1];
   const int* parent = L.parent.data();
-  const bool parallel = static_cast<long>(L.cells) >= kLevelParallelMin;
   const int per_plane = L.coarsen[2] ? 2 : 1;
   const long coarse_plane = static_cast<long>(C.n[0]) * C.n[1];
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int K = 0; K < C.n[2]; ++K) {
-    std::fill(C.b.begin() + K * coarse_plane, C.b.begin() + (K + 1) * coarse_plane, 0.0);
-    for (int k = per_plane * K; k < std::min(per_plane * (K + 1), L.n[2]); ++k)
-      for (int j = 0; j < L.n[1]; ++j) {
-        const long row = j * st.s1 + k * st.s2;
-        for (int i = (j + k) & 1; i < L.n[0]; i += 2) {
-          const long p = row + i;
-          const double nb = Y ? st.neighbours<true>(x, p) : st.neighbours<false>(x, p);
-          C.b[parent[p]] += b[p] - L.diag[p] * x[p] + nb;
+  team.share(C.n[2], [&](long K0, long K1) {
+    for (long K = K0; K < K1; ++K) {
+      std::fill(C.b.begin() + K * coarse_plane, C.b.begin() + (K + 1) * coarse_plane, 0.0);
+      for (long k = per_plane * K; k < std::min<long>(per_plane * (K + 1), L.n[2]); ++k)
+        for (int j = 0; j < L.n[1]; ++j) {
+          const long row = j * st.s1 + k * st.s2;
+          for (long i = (j + k) & 1; i < L.n[0]; i += 2) {
+            const long p = row + i;
+            const double nb = Y ? st.neighbours<true>(x, p) : st.neighbours<false>(x, p);
+            C.b[parent[p]] += b[p] - L.diag[p] * x[p] + nb;
+          }
         }
-      }
+    }
+  });
+  if (team.on && static_cast<long>(C.cells) < kLevelParallelMin) {
+    // The rest of the cycle on one thread: there a barrier costs more than a half share.
+#pragma omp single
+    {
+      SolveTeam alone;
+      vcycle(l + 1, alone);
+    }
+  } else {
+    vcycle(l + 1, team);
   }
-  vcycle(l + 1);
   const double* xc = C.x();
-  const long cells = static_cast<long>(L.cells);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (long p = 0; p < cells; ++p) x[p] += xc[parent[p]];
+  team.share(static_cast<long>(L.cells), [&](long p0, long p1) {
+    for (long p = p0; p < p1; ++p) x[p] += xc[parent[p]];
+  });
   for (int s = 0; s < sweeps; ++s) {
     half(1, false);
     half(0, false);
@@ -234,17 +298,14 @@ void MultigridCg::vcycle(int l) {
 
 // Preconditioned CG until sum |b - A x| <= tolerance. The residual lives in level 0's b (the
 // V-cycle's input), the preconditioned residual in level 0's x. Every sum runs in one fixed
-// order (parallel.hpp): the same result for any thread count.
+// order (parallel.hpp's fixed_order_sum): the same result for any thread count. Every thread
+// computes the same scalars from the shared sums, so all leave the loop together.
 SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, double tolerance,
                               int max_iterations) {
   Level& f = store_[0];
   const long n = static_cast<long>(f.cells);
   const Stencil st{f.off(0), f.off(1), f.off(2), f.n[0], static_cast<long>(f.n[0]) * f.n[1]};
   const bool Y = f.n[1] > 1;
-  auto apply = [&](const double* v, double* out) {
-    return Y ? apply_dot<true>(st, f.diag.data(), v, out, n)
-             : apply_dot<false>(st, f.diag.data(), v, out, n);
-  };
   pp_.assign(f.cells + 2 * f.pad, 0.0);
   q_.resize(f.cells);
   double* pp = pp_.data() + f.pad;
@@ -252,36 +313,55 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
   double* z = f.x();
   double* x = xv.data();
   const double* b = bv.data();
-  const bool parallel = n >= kParallelMin;
   double* q = q_.data();
   std::copy(x, x + n, pp);
-  apply(pp, q);
-  double norm1 = fixed_order_sum(n, parallel, [&](long p) {
-    r[p] = b[p] - q[p];
-    return std::abs(r[p]);
-  });
-  if (norm1 <= tolerance) return {0, true};
-  vcycle(0);
-  double rz = fixed_order_sum(n, parallel, [&](long p) {
-    pp[p] = z[p];
-    return r[p] * z[p];
-  });
-  for (int it = 1; it <= max_iterations; ++it) {
-    const double alpha = rz / apply(pp, q);
-    norm1 = fixed_order_sum(n, parallel, [&](long p) {
-      x[p] += alpha * pp[p];
-      r[p] -= alpha * q[p];
+  SolveStats result{max_iterations, false};
+#pragma omp parallel if (n >= kParallelMin)
+  {
+    SolveTeam team;
+    team.parts = &parts_;
+#ifdef _OPENMP
+    team.on = omp_get_num_threads() > 1;
+#endif
+    auto apply = [&](const double* v, double* out) {
+      return Y ? apply_dot<true>(team, st, f.diag.data(), v, out, n)
+               : apply_dot<false>(team, st, f.diag.data(), v, out, n);
+    };
+    apply(pp, q);
+    double norm1 = team.sum(n, [&](long p) {
+      r[p] = b[p] - q[p];
       return std::abs(r[p]);
     });
-    if (norm1 <= tolerance) return {it, true};
-    vcycle(0);
-    const double rz_new = fixed_order_sum(n, parallel, [&](long p) { return r[p] * z[p]; });
-    const double beta = rz_new / rz;
-#pragma omp parallel for schedule(static) if (parallel)
-    for (long p = 0; p < n; ++p) pp[p] = z[p] + beta * pp[p];
-    rz = rz_new;
+    if (norm1 <= tolerance) {
+      result = {0, true};
+    } else {
+      vcycle(0, team);
+      double rz = team.sum(n, [&](long p) {
+        pp[p] = z[p];
+        return r[p] * z[p];
+      });
+      for (int it = 1; it <= max_iterations; ++it) {
+        const double alpha = rz / apply(pp, q);
+        norm1 = team.sum(n, [&](long p) {
+          x[p] += alpha * pp[p];
+          r[p] -= alpha * q[p];
+          return std::abs(r[p]);
+        });
+        if (norm1 <= tolerance) {
+          result = {it, true};  // the same value from every thread
+          break;
+        }
+        vcycle(0, team);
+        const double rz_new = team.sum(n, [&](long p) { return r[p] * z[p]; });
+        const double beta = rz_new / rz;
+        team.share(n, [&](long p0, long p1) {
+          for (long p = p0; p < p1; ++p) pp[p] = z[p] + beta * pp[p];
+        });
+        rz = rz_new;
+      }
+    }
   }
-  return {max_iterations, false};
+  return result;
 }
 
 }  // namespace sfb::dpm::detail

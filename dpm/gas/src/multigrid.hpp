@@ -12,11 +12,16 @@
 // the levels exist. Internal to sfb_dpm_gas.
 #include <Eigen/Dense>
 
+#include <array>
+
 #include <vector>
 
+#include "parallel.hpp"
 #include "pressure_solvers.hpp"
 
 namespace sfb::dpm::detail {
+
+struct SolveTeam;  // how the threads share a loop of the solve (multigrid.cpp)
 
 class MultigridCg final : public PressureLinearSolver {
  public:
@@ -49,7 +54,7 @@ class MultigridCg final : public PressureLinearSolver {
   };
   void choose_coarsening(Level& fine) const;
   void build_coarse(const Level& fine, Level& coarse);
-  void vcycle(int l);
+  void vcycle(int l, SolveTeam& team);
 
   Int3 fine_cells_;
   std::vector<Level> store_;  // levels 0 .. levels_ - 1 in use
@@ -58,6 +63,8 @@ class MultigridCg final : public PressureLinearSolver {
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
   Eigen::VectorXd coarse_b_;
   std::vector<double> r_, pp_, q_;  // CG vectors; pp_ padded like a level's x
+  std::array<std::array<double, kSumBlocks>, 2>
+      parts_{};  // the threads' partial sums (SolveTeam::sum)
 };
 
 }  // namespace sfb::dpm::detail

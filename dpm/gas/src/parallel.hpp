@@ -9,20 +9,24 @@ namespace sfb::dpm::detail {
 // parallel loop on two cores) costs more than it saves (bench/bench_gas.cpp).
 inline constexpr long kParallelMin = 4000;
 
-// sum_{p < n} f(p) in one fixed order whatever the thread count: kBlocks fixed blocks, each
-// summed in order (in parallel when `parallel`), then the blocks' sums in block order.
+// Sums that do not depend on the thread count add f(p) over kSumBlocks fixed blocks of [0, n),
+// each in order, then the blocks' sums in block order. This is block blk's sum.
+inline constexpr int kSumBlocks = 8;
+template <class F>
+double block_sum(long n, long blk, F& f) {
+  const long lo = n * blk / kSumBlocks, hi = n * (blk + 1) / kSumBlocks;
+  double s = 0;
+  for (long p = lo; p < hi; ++p) s += f(p);
+  return s;
+}
+
+// sum_{p < n} f(p) in that fixed order, the blocks in parallel when `parallel`.
 // f may have side effects on element p (each p is visited once).
 template <class F>
 double fixed_order_sum(long n, bool parallel, F&& f) {
-  constexpr int kBlocks = 8;
-  std::array<double, kBlocks> part{};
+  std::array<double, kSumBlocks> part{};
 #pragma omp parallel for schedule(static) if (parallel)
-  for (int blk = 0; blk < kBlocks; ++blk) {
-    const long lo = n * blk / kBlocks, hi = n * (blk + 1) / kBlocks;
-    double s = 0;
-    for (long p = lo; p < hi; ++p) s += f(p);
-    part[blk] = s;
-  }
+  for (int blk = 0; blk < kSumBlocks; ++blk) part[blk] = block_sum(n, blk, f);
   double sum = 0;
   for (double s : part) sum += s;
   return sum;
