@@ -7,8 +7,6 @@
 #include <omp.h>
 #endif
 
-#include "parallel.hpp"
-
 namespace sfb::dpm::detail {
 
 namespace {
@@ -48,6 +46,7 @@ struct SolveTeam {
   std::array<std::array<double, kSumBlocks>, 2>* parts = nullptr;  // shared partial sums
   int turn = 0;  // this thread's count of sums, mod 2
 
+  // `on` must be false inside `omp single`: a barrier must be reached by the whole team.
   template <class F>
   void share(long n, F&& body) {
 #ifdef _OPENMP
@@ -61,8 +60,10 @@ struct SolveTeam {
     body(0L, n);
   }
 
-  // sum_{p < n} f(p) in fixed_order_sum's order (f may write element p). The two buffers
-  // alternate: a thread may start the next sum while another still reads this one's parts.
+  // sum_{p < n} f(p) in block_sum's fixed order (f may write element p). The two buffers
+  // alternate: a thread may start the next sum while another still reads this one's parts,
+  // but it can write sum k + 2's parts only after sum k + 1's barrier, which every thread
+  // reaches after reading sum k's. (Every thread makes the same sequence of sums.)
   template <class F>
   double sum(long n, F&& f) {
     auto& part = (*parts)[turn ^= 1];
@@ -228,10 +229,10 @@ void MultigridCg::vcycle(int l, SolveTeam& team) {
   Level& L = store_[l];
   double* x = L.x();
   if (l + 1 == levels_) {
-    if (team.on) {  // only when no axis could be coarsened
+    if (team.on) {  // only when coarsening stopped at or above kLevelParallelMin cells
 #pragma omp single
       {
-        SolveTeam alone;
+        SolveTeam alone{false, team.parts};
         vcycle(l, alone);
       }
       return;
@@ -280,7 +281,7 @@ void MultigridCg::vcycle(int l, SolveTeam& team) {
     // The rest of the cycle on one thread: there a barrier costs more than a half share.
 #pragma omp single
     {
-      SolveTeam alone;
+      SolveTeam alone{false, team.parts};
       vcycle(l + 1, alone);
     }
   } else {
@@ -297,9 +298,9 @@ void MultigridCg::vcycle(int l, SolveTeam& team) {
 }
 
 // Preconditioned CG until sum |b - A x| <= tolerance. The residual lives in level 0's b (the
-// V-cycle's input), the preconditioned residual in level 0's x. Every sum runs in one fixed
-// order (parallel.hpp's fixed_order_sum): the same result for any thread count. Every thread
-// computes the same scalars from the shared sums, so all leave the loop together.
+// V-cycle's input), the preconditioned residual in level 0's x. Every sum runs in block_sum's
+// fixed order (SolveTeam::sum): the same result for any thread count. Every thread computes
+// the same scalars from the shared sums, so all leave the loop together.
 SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, double tolerance,
                               int max_iterations) {
   Level& f = store_[0];
@@ -316,8 +317,9 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
   double* q = q_.data();
   std::copy(x, x + n, pp);
   SolveStats result{max_iterations, false};
-#pragma omp parallel if (n >= kParallelMin)
+#pragma omp parallel if (n >= kLevelParallelMin)
   {
+    SolveStats mine{max_iterations, false};
     SolveTeam team;
     team.parts = &parts_;
 #ifdef _OPENMP
@@ -333,7 +335,7 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
       return std::abs(r[p]);
     });
     if (norm1 <= tolerance) {
-      result = {0, true};
+      mine = {0, true};
     } else {
       vcycle(0, team);
       double rz = team.sum(n, [&](long p) {
@@ -348,7 +350,7 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
           return std::abs(r[p]);
         });
         if (norm1 <= tolerance) {
-          result = {it, true};  // the same value from every thread
+          mine = {it, true};  // the same on every thread
           break;
         }
         vcycle(0, team);
@@ -360,6 +362,8 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
         rz = rz_new;
       }
     }
+#pragma omp master
+    result = mine;
   }
   return result;
 }

@@ -13,7 +13,6 @@
 #include <Eigen/Dense>
 
 #include <array>
-
 #include <vector>
 
 #include "parallel.hpp"

@@ -10,7 +10,8 @@ namespace sfb::dpm::detail {
 inline constexpr long kParallelMin = 4000;
 
 // Sums that do not depend on the thread count add f(p) over kSumBlocks fixed blocks of [0, n),
-// each in order, then the blocks' sums in block order. This is block blk's sum.
+// each in order, then the blocks' sums in block order (the multigrid-CG's SolveTeam::sum).
+// This is block blk's sum; f may have side effects on element p (each p is visited once).
 inline constexpr int kSumBlocks = 8;
 template <class F>
 double block_sum(long n, long blk, F& f) {
@@ -18,18 +19,6 @@ double block_sum(long n, long blk, F& f) {
   double s = 0;
   for (long p = lo; p < hi; ++p) s += f(p);
   return s;
-}
-
-// sum_{p < n} f(p) in that fixed order, the blocks in parallel when `parallel`.
-// f may have side effects on element p (each p is visited once).
-template <class F>
-double fixed_order_sum(long n, bool parallel, F&& f) {
-  std::array<double, kSumBlocks> part{};
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int blk = 0; blk < kSumBlocks; ++blk) part[blk] = block_sum(n, blk, f);
-  double sum = 0;
-  for (double s : part) sum += s;
-  return sum;
 }
 
 }  // namespace sfb::dpm::detail
