@@ -62,8 +62,8 @@ class MultigridCg final : public PressureLinearSolver {
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
   Eigen::VectorXd coarse_b_;
   std::vector<double> r_, pp_, q_;  // CG vectors; pp_ padded like a level's x
-  std::array<std::array<double, kSumBlocks>, 2>
-      parts_{};  // the threads' partial sums (SolveTeam::sum)
+  // The threads' partial sums, two buffers used in turn (SolveTeam::sum).
+  std::array<std::array<double, kSumBlocks>, 2> parts_{};
 };
 
 }  // namespace sfb::dpm::detail

@@ -1,7 +1,6 @@
 #pragma once
 // Where the gas solver's loops use threads, and sums that do not depend on how many there
 // are. Internal to sfb_dpm_gas.
-#include <array>
 
 namespace sfb::dpm::detail {
 
