@@ -14,8 +14,7 @@ constexpr int kRecord = 8;
 
 struct Rows {
   const double* c;  // kRecord per row
-  long s1, s2;      // strides along y and z
-  long line;        // rows per line along x (= s1)
+  long s1, s2;      // strides along y and z (s1: the rows of one line along x)
 };
 
 // b_r - A_r x. The term of the neighbour updated just before r comes last (x[r - 1] in the
@@ -67,7 +66,7 @@ void sweep(const Rows& m, const double* b, double* x, double* delta, long n) {
     x[r] += d;
     if constexpr (Dir < 0) delta[r] = d;
   };
-  const long len = m.line, lines = n / len;
+  const long len = m.s1, lines = n / len;
   long done = 0;  // lines swept, from the start (forward) or the end (backward)
   for (; done + kLines <= lines; done += kLines)
     for (long t = 0; t < len + kLines - 1; ++t)
@@ -169,7 +168,7 @@ GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, cons
   }
   double* xp = padded.data() + s2;
   std::copy(x, x + n, xp);
-  const Rows m{rows.data(), s1, s2, s1};
+  const Rows m{rows.data(), s1, s2};
   double* delta = padded_delta.data() + s2;
   const GaussSeidelResult res = dims[1] > 1
                                     ? solve<true>(m, b, xp, delta, n, tolerance, max_sweeps, slow)
