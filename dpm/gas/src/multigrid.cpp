@@ -138,7 +138,9 @@ void MultigridCg::prepare(const StencilMatrix& M) {
   Level& f = store_[0];
   f.resize(fine_cells_);
   const double* val = M.A.valuePtr();
-  for (std::size_t c = 0; c < f.cells; ++c) {
+  const long n = static_cast<long>(f.cells);
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (long c = 0; c < n; ++c) {
     f.diag[c] = val[M.slot[c][0]];
     for (int a = 0; a < 3; ++a) {
       const int p = M.slot[c][neighbour_slot(a, 1)];
@@ -157,14 +159,9 @@ void MultigridCg::prepare(const StencilMatrix& M) {
   store_[levels_ - 1].coarsen = {0, 0, 0};
   for (int l = 0; l < levels_; ++l) {
     Level& L = store_[l];
-    for (std::size_t p = 0; p < L.cells; ++p) L.inv_diag[p] = 1 / L.diag[p];
-    if (l + 1 == levels_) break;
-    const Level& C = store_[l + 1];
-    for (int k = 0; k < L.n[2]; ++k)
-      for (int j = 0; j < L.n[1]; ++j)
-        for (int i = 0; i < L.n[0]; ++i)
-          L.parent[L.index(i, j, k)] = static_cast<int>(C.index(
-              L.coarsen[0] ? i / 2 : i, L.coarsen[1] ? j / 2 : j, L.coarsen[2] ? k / 2 : k));
+    const long cells = static_cast<long>(L.cells);
+#pragma omp parallel for schedule(static) if (cells >= kParallelMin)
+    for (long p = 0; p < cells; ++p) L.inv_diag[p] = 1 / L.diag[p];
   }
   // Dense Cholesky of the coarsest level.
   const Level& c = store_[levels_ - 1];
@@ -188,30 +185,40 @@ void MultigridCg::prepare(const StencilMatrix& M) {
   coarse_b_.resize(nc);
 }
 
-void MultigridCg::build_coarse(const Level& f, Level& c) {
+// The Galerkin product P^T A P, and each fine cell's parent, by coarse planes: the fine planes
+// of one coarse plane add into it alone, in natural order (the same bits on any team).
+void MultigridCg::build_coarse(Level& f, Level& c) {
   Int3 dims;
   for (int a = 0; a < 3; ++a) dims[a] = f.coarsen[a] ? (f.n[a] + 1) / 2 : f.n[a];
   c.resize(dims);
-  std::fill(c.diag.begin(), c.diag.end(), 0.0);
-  for (int a = 0; a < 3; ++a) std::fill(c.off(a), c.off(a) + c.cells, 0.0);
-  for (int k = 0; k < f.n[2]; ++k)
-    for (int j = 0; j < f.n[1]; ++j)
-      for (int i = 0; i < f.n[0]; ++i) {
-        const Int3 fi{i, j, k};
-        Int3 ci;
-        for (int a = 0; a < 3; ++a) ci[a] = f.coarsen[a] ? fi[a] / 2 : fi[a];
-        const std::size_t p = f.index(i, j, k), P = c.index(ci[0], ci[1], ci[2]);
-        c.diag[P] += f.diag[p];
-        for (int a = 0; a < 3; ++a) {
-          const double k_off = f.off(a)[p];
-          if (k_off == 0 || fi[a] + 1 >= f.n[a]) continue;
-          const int cn = f.coarsen[a] ? (fi[a] + 1) / 2 : fi[a] + 1;
-          if (cn == ci[a])
-            c.diag[P] -= 2 * k_off;  // inside the aggregate
-          else
-            c.off(a)[P] += k_off;
+  const long coarse_plane = static_cast<long>(c.n[0]) * c.n[1];
+  const int per_plane = f.coarsen[2] ? 2 : 1;
+  const long fine_cells = static_cast<long>(f.cells);
+#pragma omp parallel for schedule(static) if (fine_cells >= kParallelMin)
+  for (int K = 0; K < c.n[2]; ++K) {
+    std::fill(c.diag.begin() + K * coarse_plane, c.diag.begin() + (K + 1) * coarse_plane, 0.0);
+    for (int a = 0; a < 3; ++a)
+      std::fill(c.off(a) + K * coarse_plane, c.off(a) + (K + 1) * coarse_plane, 0.0);
+    for (int k = per_plane * K; k < std::min(per_plane * (K + 1), f.n[2]); ++k)
+      for (int j = 0; j < f.n[1]; ++j)
+        for (int i = 0; i < f.n[0]; ++i) {
+          const Int3 fi{i, j, k};
+          Int3 ci;
+          for (int a = 0; a < 3; ++a) ci[a] = f.coarsen[a] ? fi[a] / 2 : fi[a];
+          const std::size_t p = f.index(i, j, k), P = c.index(ci[0], ci[1], ci[2]);
+          f.parent[p] = static_cast<int>(P);
+          c.diag[P] += f.diag[p];
+          for (int a = 0; a < 3; ++a) {
+            const double k_off = f.off(a)[p];
+            if (k_off == 0 || fi[a] + 1 >= f.n[a]) continue;
+            const int cn = f.coarsen[a] ? (fi[a] + 1) / 2 : fi[a] + 1;
+            if (cn == ci[a])
+              c.diag[P] -= 2 * k_off;  // inside the aggregate
+            else
+              c.off(a)[P] += k_off;
+          }
         }
-      }
+  }
 }
 
 // Symmetric sweeps of the smoother on the finest level and on the coarse ones. Coarse sweeps

@@ -52,7 +52,7 @@ class MultigridCg final : public PressureLinearSolver {
     void resize(Int3 dims);  // keeps the storage when the size is unchanged
   };
   void choose_coarsening(Level& fine) const;
-  void build_coarse(const Level& fine, Level& coarse);
+  void build_coarse(Level& fine, Level& coarse);  // and fine.parent
   void vcycle(int l, SolveTeam& team);
 
   Int3 fine_cells_;
