@@ -139,7 +139,7 @@ void MultigridCg::prepare(const StencilMatrix& M) {
   f.resize(fine_cells_);
   const double* val = M.A.valuePtr();
   const long n = static_cast<long>(f.cells);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long c = 0; c < n; ++c) {
     f.diag[c] = val[M.slot[c][0]];
     for (int a = 0; a < 3; ++a) {
@@ -147,7 +147,7 @@ void MultigridCg::prepare(const StencilMatrix& M) {
       f.off(a)[c] = p >= 0 ? -val[p] : 0.0;
     }
   }
-  levels_ = 1;
+  levels_ = 1;  // store_ may grow below: `f` is not used after this point
   while (store_[levels_ - 1].cells > kCoarsest) {
     choose_coarsening(store_[levels_ - 1]);
     const auto& c = store_[levels_ - 1].coarsen;
@@ -160,7 +160,7 @@ void MultigridCg::prepare(const StencilMatrix& M) {
   for (int l = 0; l < levels_; ++l) {
     Level& L = store_[l];
     const long cells = static_cast<long>(L.cells);
-#pragma omp parallel for schedule(static) if (cells >= kParallelMin)
+#pragma omp parallel for schedule(static) if (cells > kParallelMin)
     for (long p = 0; p < cells; ++p) L.inv_diag[p] = 1 / L.diag[p];
   }
   // Dense Cholesky of the coarsest level.
@@ -186,15 +186,15 @@ void MultigridCg::prepare(const StencilMatrix& M) {
 }
 
 // The Galerkin product P^T A P, and each fine cell's parent, by coarse planes: the fine planes
-// of one coarse plane add into it alone, in natural order (the same bits on any team).
+// of one coarse plane add into it alone, in natural order (the same bits for any thread count).
 void MultigridCg::build_coarse(Level& f, Level& c) {
   Int3 dims;
   for (int a = 0; a < 3; ++a) dims[a] = f.coarsen[a] ? (f.n[a] + 1) / 2 : f.n[a];
   c.resize(dims);
   const long coarse_plane = static_cast<long>(c.n[0]) * c.n[1];
   const int per_plane = f.coarsen[2] ? 2 : 1;
-  const long fine_cells = static_cast<long>(f.cells);
-#pragma omp parallel for schedule(static) if (fine_cells >= kParallelMin)
+  const long fine_count = static_cast<long>(f.cells);
+#pragma omp parallel for schedule(static) if (fine_count > kParallelMin)
   for (int K = 0; K < c.n[2]; ++K) {
     std::fill(c.diag.begin() + K * coarse_plane, c.diag.begin() + (K + 1) * coarse_plane, 0.0);
     for (int a = 0; a < 3; ++a)

@@ -4,8 +4,8 @@
 
 namespace sfb::dpm::detail {
 
-// Loops shorter than this run on one thread: below it OpenMP's start-up (about 1 µs per
-// parallel loop on two cores) costs more than it saves (bench/bench_gas.cpp).
+// Loops of at most this many entries run on one thread: below it OpenMP's start-up (about
+// 1 µs per parallel loop on two cores) costs more than it saves (bench/bench_gas.cpp).
 inline constexpr long kParallelMin = 4000;
 
 // Sums that do not depend on the thread count add f(p) over kSumBlocks fixed blocks of [0, n),
