@@ -1,6 +1,7 @@
 # hard-sphere tests (event-driven collisions, issue 5)
 foreach(test test_hard_collisions test_hard_conservation test_hard_kinetics test_hard_resting_bed
-        test_hard_flight test_hard_cells test_event_queue test_pair_kernels)
+        test_hard_flight test_hard_cells test_event_queue test_pair_kernels
+        test_hard_search)
   sfb_gtest(${test} SOURCES ${test}.cpp LIBS sfb::dpm_hard LABEL verification PREFIX hard)
 endforeach()
 # Long versions (label validate): 10x the kinetics records, the 1000-sphere bed.
