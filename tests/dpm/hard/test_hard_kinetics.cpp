@@ -60,8 +60,11 @@ Frequency collision_frequency(int n, double phi, std::uint64_t counted_target) {
   auto inside = [&](Vec3 x) {
     return x.x > lo && x.x < hi && x.y > lo && x.y < hi && x.z > lo && x.z < hi;
   };
-  // Equilibrate: about 20 collisions per particle from the lattice.
-  while (solver.counters().collisions < 10u * static_cast<std::uint64_t>(n)) solver.advance(1e-4);
+  // Equilibrate: about 200 collisions per particle from the lattice. The layers at the walls
+  // take that long to form at phi = 0.3; after only 20 the core is still 2 % too dense and
+  // sheds spheres during the record, which biases the ratio low by 3 % (0.960-0.979 over six
+  // seeds; 0.988-1.002 after 200).
+  while (solver.counters().collisions < 100u * static_cast<std::uint64_t>(n)) solver.advance(1e-4);
   std::uint64_t counted = 0;
   solver.set_observer([&](const CollisionEvent& e) {
     if (e.b >= 0 && inside(e.point)) ++counted;
