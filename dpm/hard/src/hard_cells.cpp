@@ -135,7 +135,33 @@ std::int32_t half(const CellGrid& g, const std::int32_t* blocks, const std::ptrd
   return take.count;
 }
 
+// The members of the cells in the layer beyond `face` of the cell at `index` that are among
+// the 27 around it, into take.out.
+template <std::size_t Stride>
+std::int32_t layer(const CellGrid& g, const std::int32_t* blocks, const std::int32_t* index,
+                   int face, Take<Stride> take) {
+  const std::size_t stride = Stride ? Stride : take.stride;
+  const int axis = face / 2, u = (axis + 1) % 3, w = (axis + 2) % 3;
+  int j[3];
+  j[axis] = index[axis] + (face % 2 ? 1 : -1);
+  if (j[axis] < 0 || j[axis] >= g.n[axis]) return 0;
+  for (j[u] = std::max(index[u] - 1, 0); j[u] <= std::min(index[u] + 1, g.n[u] - 1); ++j[u])
+    for (j[w] = std::max(index[w] - 1, 0); j[w] <= std::min(index[w] + 1, g.n[w] - 1); ++j[w])
+      take(blocks + static_cast<std::size_t>(g.cell(j[0], j[1], j[2])) * stride);
+  return take.count;
+}
+
 }  // namespace
+
+const std::int32_t* CellLists::entered(std::int32_t i, int face, std::int32_t& count) const {
+  const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
+  std::int32_t* out = around_.data();
+  count = by_stride(stride_, [&](auto s) {
+    return layer(grid_, blocks_.data(), index, face, Take<s()>{stride_, out});
+  });
+  for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
+  return out;
+}
 
 const std::int32_t* CellLists::around(std::int32_t i, std::int32_t& count) const {
   const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;

@@ -11,8 +11,8 @@
 namespace sfb::dpm {
 namespace {
 
-// Event::with codes besides a partner slot (>= 0): walls -1..-6, the faces of the particle's
-// cell -7..-12 (2 axis + up, as for walls), then no event.
+// Event::face codes: walls -1..-6, the faces of the particle's cell -7..-12 (2 axis + up, as
+// for walls), then no event (also Event::partner's code for no partner).
 constexpr std::int32_t kNoEvent = -13;
 constexpr std::int32_t wall_code(int wall) {
   return -1 - wall;
@@ -185,7 +185,7 @@ void HardSphereSolver::setup() {
   f_.resize(n);
   for (std::size_t i = 0; i < n; ++i) f_[i] = {p_.position[i], 0.0, p_.velocity[i], p_.radius[i]};
   cells_.build(p_.position, grid);
-  event_.assign(n, {INFINITY, kNoEvent, 0, 0});
+  event_.assign(n, {INFINITY, INFINITY, kNoEvent, kNoEvent, 0, 0});
   body_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     body_[i] = {p_.inv_mass[i], p_.inv_inertia[i], last[i], 0.0, 0, 0, p_.species[i]};
@@ -324,26 +324,53 @@ HardSphereSolver::Next HardSphereSolver::face_or_wall(std::int32_t i, Vec3 x) co
   return next;
 }
 
-void HardSphereSolver::set_event(std::int32_t i, Next next) {
+// Particle i's events from now, its face (or wall) and its earliest partner, predicted from
+// all the partners around.
+void HardSphereSolver::set_event(std::int32_t i, Next face, Next partner) {
   event_[static_cast<std::size_t>(i)] = {
-      now_ + next.s, next.with,
-      next.with >= 0 ? body_[static_cast<std::size_t>(next.with)].version : 0,
-      counters_.flow_steps};
+      now_ + face.s,
+      now_ + partner.s,
+      face.with,
+      partner.with,
+      partner.with >= 0 ? body_[static_cast<std::size_t>(partner.with)].version : 0,
+      static_cast<std::uint32_t>(counters_.flow_steps)};
 }
 
-// Particle i's next event from now: the earliest of its face or wall and its partners among
+// Particle i's next events from now: its face or wall, and the earliest of its partners among
 // the cells around (eq. 3.55).
 void HardSphereSolver::find_event(std::int32_t i) {
   const Flight& a = f_[static_cast<std::size_t>(i)];
   const Vec3 x = a.x + (now_ - a.t) * a.v;
-  Next next = face_or_wall(i, x);
   std::int32_t count = 0;
   const std::int32_t* const first = cells_.around(i, count);
-  const PartnerCollision partner = earliest_partner_collision({x, now_, a.v, a.r}, f_.data(), first,
-                                                              (count + 3) & ~3, now_, next.s);
-  if (partner.with >= 0) next = {partner.s, partner.with};
+  const PartnerCollision partner = earliest_partner_collision(
+      {x, now_, a.v, a.r}, f_.data(), first, (count + 3) & ~3, now_, partner_horizon_ - now_);
   counters_.predictions += static_cast<std::uint64_t>(count - 1);  // i is among them
-  set_event(i, next);
+  set_event(i, face_or_wall(i, x),
+            partner.with >= 0 ? Next{partner.s, partner.with} : Next{INFINITY, kNoEvent});
+}
+
+// After particle i went through `face`: its course is unchanged, so its earliest partner so far
+// stands, and only the partners in the cells that came within reach can come before it.
+void HardSphereSolver::predict_entered(std::int32_t i, int face) {
+  const Flight& a = f_[static_cast<std::size_t>(i)];
+  const Vec3 x = a.x + (now_ - a.t) * a.v;
+  Event& e = event_[static_cast<std::size_t>(i)];
+  const Next ahead = face_or_wall(i, x);
+  e.face_time = now_ + ahead.s;
+  e.face = ahead.with;
+  std::int32_t count = 0;
+  const std::int32_t* const first = cells_.entered(i, face, count);
+  const double before = std::min(e.partner_time, partner_horizon_) - now_;
+  const PartnerCollision partner = earliest_partner_collision({x, now_, a.v, a.r}, f_.data(), first,
+                                                              (count + 3) & ~3, now_, before);
+  counters_.predictions += static_cast<std::uint64_t>(count);
+  if (partner.with >= 0 && now_ + partner.s < e.partner_time) {
+    e.partner_time = now_ + partner.s;
+    e.partner = partner.with;
+    e.partner_version = body_[static_cast<std::size_t>(partner.with)].version;
+  }
+  queue_.set(i, e.time());
 }
 
 // Every particle's next event at the start of a flow step, each pair's time (3.55) computed once
@@ -353,13 +380,8 @@ void HardSphereSolver::find_event(std::int32_t i) {
 // except that of two partners met at exactly the same time the other one may be kept.
 void HardSphereSolver::find_all_events() {
   const std::size_t n = f_.size();
-  pair_best_.resize(n);
-  pair_with_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Next next = face_or_wall(static_cast<std::int32_t>(i), f_[i].x);
-    pair_best_[i] = next.s;
-    pair_with_[i] = next.with;
-  }
+  pair_best_.assign(n, partner_horizon_);
+  pair_with_.assign(n, kNoEvent);
   cells_.for_each_half_stencil([&](std::int32_t* list, std::int32_t own, std::int32_t count) {
     for (std::int32_t k = 0; k < own; ++k) {
       const std::int32_t i = list[k];
@@ -370,13 +392,16 @@ void HardSphereSolver::find_all_events() {
       counters_.predictions += static_cast<std::uint64_t>(later);
     }
   });
-  for (std::size_t i = 0; i < n; ++i)
-    set_event(static_cast<std::int32_t>(i), {pair_best_[i], pair_with_[i]});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::int32_t>(i);
+    set_event(k, face_or_wall(k, f_[i].x),
+              pair_with_[i] >= 0 ? Next{pair_best_[i], pair_with_[i]} : Next{INFINITY, kNoEvent});
+  }
 }
 
 void HardSphereSolver::predict(std::int32_t i) {
   find_event(i);
-  queue_.set(i, event_[static_cast<std::size_t>(i)].time);
+  queue_.set(i, event_[static_cast<std::size_t>(i)].time());
 }
 
 // The first collision of a particle in this flow step: it joins the step's colliders, and its
@@ -486,11 +511,11 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
 }
 
 // The particle's course is unchanged, so every other prediction stays true; it joins the cell
-// beyond and looks for partners among the cells around that one.
+// beyond and looks for partners among the cells that came within reach.
 void HardSphereSolver::cross_cell(std::int32_t a, int face) {
   ++counters_.cell_crossings;
   cells_.cross(a, face);
-  predict(a);
+  predict_entered(a, face);
 }
 
 void HardSphereSolver::advance(double duration) {
@@ -515,7 +540,7 @@ void HardSphereSolver::advance(double duration) {
       const std::int32_t a = queue_.first();
       now_ = queue_.first_time();
       const Event& e = event_[static_cast<std::size_t>(a)];
-      const std::int32_t with = e.with;
+      const std::int32_t with = e.partner_first() ? e.partner : e.face;
       if (with >= 0 && e.partner_version != body_[static_cast<std::size_t>(with)].version) {
         ++counters_.stale_events;  // the partner changed course since: predict again
         predict(a);
@@ -551,13 +576,16 @@ void HardSphereSolver::start_step(double duration) {
     f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
     kicked = true;
   }
+  // A kick at the end of the step too (the same forces): no prediction outlives the step.
+  partner_horizon_ = kicked ? duration : INFINITY;
   // The events found first, then queued all at once (a heap built in one pass, not N inserts).
   const bool all = kicked || !predictions_valid_;
   if (all) find_all_events();
   queue_.fill(n, duration, [&](std::size_t i) {
-    if (!all && counters_.flow_steps - event_[i].predicted_at >= kRefreshSteps)
+    if (!all &&
+        static_cast<std::uint32_t>(counters_.flow_steps) - event_[i].predicted_at >= kRefreshSteps)
       find_event(static_cast<std::int32_t>(i));
-    return event_[i].time;
+    return event_[i].time();
   });
   if (all) ++counters_.full_predictions;
   predictions_valid_ = true;
@@ -588,7 +616,8 @@ void HardSphereSolver::finish_step(double duration) {
       p_.position[i] = f.x;
       p_.velocity[i] = f.v;
       body_[i].last_collision -= duration;
-      event_[i].time -= duration;
+      event_[i].face_time -= duration;
+      event_[i].partner_time -= duration;
     }
   }
   for (std::size_t i = 0; i < n && outside; ++i)
@@ -597,7 +626,8 @@ void HardSphereSolver::finish_step(double duration) {
     p_.position[i] = f_[i].x;
     p_.velocity[i] = f_[i].v;
     body_[i].last_collision -= duration;
-    event_[i].time -= duration;
+    event_[i].face_time -= duration;
+    event_[i].partner_time -= duration;
   }
   now_ = 0;
   predictions_valid_ = !kicked;

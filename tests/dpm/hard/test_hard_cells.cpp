@@ -34,6 +34,25 @@ void expect_around(const CellLists& cells, std::int32_t i, std::int32_t n) {
   EXPECT_EQ(got, want) << "particle " << i;
 }
 
+// entered(i, face) right after i went through `face`: those adjacent to i's cell now and not
+// to the cell it came from.
+void expect_entered(const CellLists& cells, std::int32_t i, int face, std::int32_t n) {
+  std::int32_t count = 0;
+  const std::int32_t* list = cells.entered(i, face, count);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(list[count + k], i) << "the padding";
+  std::vector<std::int32_t> got(list, list + count), want;
+  std::sort(got.begin(), got.end());
+  int from[3] = {cells.index(i, 0), cells.index(i, 1), cells.index(i, 2)};
+  from[face / 2] -= face % 2 ? 1 : -1;
+  for (std::int32_t j = 0; j < n; ++j) {
+    bool was = true;
+    for (int axis = 0; axis < 3; ++axis)
+      was = was && std::abs(from[axis] - cells.index(j, axis)) <= 1;
+    if (adjacent(cells, i, j) && !was) want.push_back(j);
+  }
+  EXPECT_EQ(got, want) << "particle " << i << ", face " << face;
+}
+
 void expect_half_stencil(const CellLists& cells, std::int32_t n) {
   std::map<std::pair<std::int32_t, std::int32_t>, int> seen;
   cells.for_each_half_stencil([&](std::int32_t* list, std::int32_t own, std::int32_t count) {
@@ -74,8 +93,20 @@ TEST(HardCells, NeighboursAndPairsMatchBruteForce) {
   expect_half_stencil(cells, n);
 
   // Crossings: particle 0 walks up through the cells along z, particle 1 down along x.
-  for (int k = 0; k < 3; ++k) cells.cross(0, 5);
+  for (int k = 0; k < 3; ++k) {
+    cells.cross(0, 5);
+    expect_entered(cells, 0, 5, n);
+  }
   cells.cross(1, 0);
+  expect_entered(cells, 1, 0, n);
+  // Every face, from inner cells and into the grid's edges (where the layer beyond is missing).
+  for (std::int32_t i = 100; i < 400; i += 11)
+    for (int face = 0; face < 6; ++face) {
+      const int axis = face / 2, up = face % 2;
+      if (cells.index(i, axis) == (up ? cells.grid().n[axis] - 1 : 0)) continue;  // no cell beyond
+      cells.cross(i, face);
+      expect_entered(cells, i, face, n);
+    }
   EXPECT_EQ(cells.index(0, 2), cells.grid().index({0.011, 0.004, 0.016}, 2) + 3);
   for (std::int32_t i = 0; i < n; i += 3) expect_around(cells, i, n);
   expect_half_stencil(cells, n);

@@ -51,6 +51,10 @@ class CellLists {
   // three copies of i (padding for groups of four). Valid until the next call of around(),
   // for_each_half_stencil(), cross() or move().
   const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
+  // After particle i went through `face` into its cell: the members of the cells that came
+  // among the 27 around it (the layer of up to 9 on the far side), then three copies of i.
+  // Valid as around().
+  const std::int32_t* entered(std::int32_t i, int face, std::int32_t& count) const;
   // Each pair once: for every cell with members, visit(list, own, count) with the cell's
   // members first (`own` of them) and then those of the 13 cells after it among the 27 around
   // it (x-major order): list[0 .. count), with room for 4 more entries.

@@ -15,8 +15,10 @@
 // collision count, and a changed count sends the particle back to predict again). This is the
 // thesis's update of "only the collision times affected by the collision", done lazily: a
 // stale prediction is never later than its particle's true next event with an unchanged
-// partner, and the changed partner predicted anew covers the pair. At the end of the flow step
-// every particle is moved to its end.
+// partner, and the changed partner predicted anew covers the pair. A particle keeps its
+// earliest partner beside its face, so a cell change, which leaves its course as it was, looks
+// only at the partners in the layer of cells that came within reach. At the end of the flow
+// step every particle is moved to its end.
 //
 // Safeguards (thesis 3.3: lasting contacts become countless tiny collisions):
 // - TC model (Luding & McNamara 1998): a collision involving a particle that already collided
@@ -26,6 +28,7 @@
 //   where the collisions pile up and advising the soft-sphere model.
 // - A pair or a particle and a wall found touching or overlapping while approaching (floating
 //   point round-off) collide at once, so nothing tunnels through a sphere or a wall.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -123,10 +126,11 @@ class HardSphereSolver final : public ParticleCollisions {
     std::int32_t with;
   };
   Next face_or_wall(std::int32_t i, Vec3 x) const;
-  void set_event(std::int32_t i, Next next);
-  void find_event(std::int32_t i);  // event_[i], not queued
-  void find_all_events();           // at the start of a step
-  void predict(std::int32_t i);     // and queued
+  void set_event(std::int32_t i, Next face, Next partner);
+  void find_event(std::int32_t i);                 // event_[i], not queued
+  void find_all_events();                          // at the start of a step
+  void predict(std::int32_t i);                    // and queued
+  void predict_entered(std::int32_t i, int face);  // after a crossing, and queued
   Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }
   void move_to_now(std::int32_t i) {
     f_[i].x = position_now(i);
@@ -151,12 +155,19 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<ContactMaterial> pair_material_;  // [species a * n_species + species b]
   std::vector<ContactMaterial> wall_material_;  // [species * 6 + wall]
 
-  // A particle's next event (3.5.1): when, with whom, and the partner's collision count then.
+  // A particle's next events (3.5.1): reaching the face of its cell (or a wall) ahead, and the
+  // earliest collision with a partner among the cells around (none before partner_horizon_ if
+  // partner < 0), with the partner's collision count then. The earlier of the two is queued;
+  // a tie goes to the face.
   struct Event {
-    double time;        // s since the start of the flow step
-    std::int32_t with;  // partner slot, or one of the codes in the .cpp
+    double face_time;     // s since the start of the flow step
+    double partner_time;  // s, the same clock
+    std::int32_t face;    // a face or wall code (see the .cpp), or none
+    std::int32_t partner;
     std::uint32_t partner_version;
-    std::uint64_t predicted_at;  // flow step of the prediction
+    std::uint32_t predicted_at;  // flow step of the last prediction from all partners, mod 2^32
+    bool partner_first() const { return partner_time < face_time; }
+    double time() const { return partner_first() ? partner_time : face_time; }
   };
   // What a collision reads and writes of a particle besides its flight and spin.
   struct Body {
@@ -178,7 +189,10 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<double> pair_best_;  // scratch of find_all_events()
   std::vector<std::int32_t> pair_with_;
   CellLists cells_;
-  double now_ = 0;      // s since the start of the flow step
+  double now_ = 0;  // s since the start of the flow step
+  // Partner collisions are looked for up to this time: the end of a flow step that ends with a
+  // kick (every prediction is made anew after it), else forever.
+  double partner_horizon_ = INFINITY;
   double elapsed_ = 0;  // s, all flow steps so far
   bool ready_ = false, predictions_valid_ = false;
   bool forceless_ = false;  // this step no particle has an external force (first_changed)
