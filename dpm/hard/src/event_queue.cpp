@@ -27,7 +27,7 @@ void EventQueue::distribute() {
   while (2 * buckets < scratch_.size()) buckets *= 2;
   if (buckets_.size() < buckets) buckets_.resize(buckets);
   last_ = static_cast<std::int32_t>(buckets) - 1;
-  inv_width_ = horizon_ > 0 ? static_cast<double>(buckets) / horizon_ : 0;
+  inv_width_ = horizon_ > origin_ ? static_cast<double>(buckets) / (horizon_ - origin_) : 0;
   for (const Entry& e : scratch_) {
     const std::int32_t b = bucket_of(std::bit_cast<double>(e.time));
     std::vector<Entry>& bucket = buckets_[static_cast<std::size_t>(b)];

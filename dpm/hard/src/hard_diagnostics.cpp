@@ -52,7 +52,7 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
                          ": particles " + std::to_string(p_.id[ia]) + " and " +
                          std::to_string(p_.id[static_cast<std::size_t>(*k)]) + " overlap by " +
                          fmt("%.3g", o) + " of the smaller radius at " + point(xa) +
-                         " m, t = " + fmt("%.9g", now_) + " s into the step");
+                         " m, t = " + fmt("%.9g", now_ - step_start_) + " s into the step");
   }
   const auto [o, w] = wall_overlap(box_, xa, ra);
   if (o > kOverlapTolerance)
@@ -119,10 +119,11 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
   const Vec3 lo = box_.lower + Vec3{ix * size.x, iy * size.y, iz * size.z};
   const Vec3 hi = lo + size;
   throw RuntimeError(
-      "hard spheres, flow step " + std::to_string(counters_.flow_steps) + " (t = " +
-      fmt("%.6g", elapsed_ + now_) + " s): the event budget of " + std::to_string(budget) +
-      " collisions per flow step (" + fmt("%.3g", settings_.collisions_per_particle) +
-      " per particle) is spent " + fmt("%.3g", now_) +
+      "hard spheres, flow step " + std::to_string(counters_.flow_steps) +
+      " (t = " + fmt("%.6g", elapsed_ + (now_ - step_start_)) + " s): the event budget of " +
+      std::to_string(budget) + " collisions per flow step (" +
+      fmt("%.3g", settings_.collisions_per_particle) + " per particle) is spent " +
+      fmt("%.3g", now_ - step_start_) +
       " s into the step. The collisions pile "
       "up in x " +
       fmt("%.4g", lo.x) + ".." + fmt("%.4g", hi.x) + ", y " + fmt("%.4g", lo.y) + ".." +

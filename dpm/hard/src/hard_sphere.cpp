@@ -35,11 +35,14 @@ constexpr ContactMaterial kElastic{1.0, 0.0, 0.0};
 // in memory.
 constexpr double kCrossingsPerSort = 4;
 
-// Moving every particle to the end of each flow step rounds its position each time, the same
-// way step after step, while a prediction made many steps ago assumed the exact straight line:
-// a particle that flew this many flow steps without an event is predicted again, which bounds
-// the drift to kRefreshSteps ulp of its position (1.4e-15 m in a 0.1 m box).
-constexpr std::uint64_t kRefreshSteps = 100;
+// The solver's clock runs on over flow steps and is set back to zero every kRebaseSteps of them
+// (`rebase`), when every particle is moved to the present: small times, and few moves. Each
+// move rounds a position, the same way move after move, while a prediction made long ago
+// assumed the exact straight line: a particle that flew kRefreshSteps flow steps without an
+// event is predicted again, which bounds the drift to kRefreshSteps / kRebaseSteps ulp of its
+// position.
+constexpr std::uint32_t kRebaseSteps = 32;
+constexpr std::uint32_t kRefreshSteps = 100;
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -180,7 +183,9 @@ void HardSphereSolver::setup() {
   p_.permute(order);
   std::vector<double> last(n, -INFINITY);  // the TC clock survives a re-sort
   for (std::size_t i = 0; i < n && body_.size() == n; ++i)
-    last[i] = body_[static_cast<std::size_t>(order[i])].last_collision;
+    last[i] = body_[static_cast<std::size_t>(order[i])].last_collision - step_start_;
+  step_start_ = now_ = 0;  // the clock starts at zero
+  steps_since_rebase_ = 0;
 
   f_.resize(n);
   for (std::size_t i = 0; i < n; ++i) f_[i] = {p_.position[i], 0.0, p_.velocity[i], p_.radius[i]};
@@ -222,7 +227,7 @@ bool HardSphereSolver::take_state() {
     const std::size_t k = first_changed(forceless_);
     if (k < n) {
       rebuild = !same_body(k);
-      if (!same(p_.position[k], f_[k].x) || !same(p_.velocity[k], f_[k].v)) first = k;
+      if (!same(p_.position[k], caller_position(k)) || !same(p_.velocity[k], f_[k].v)) first = k;
     }
   }
   if (rebuild) {
@@ -233,12 +238,11 @@ bool HardSphereSolver::take_state() {
   std::vector<std::int32_t> moved_by_caller;
   for (std::size_t i = first; i < n; ++i) {
     rebuild = rebuild || !same_body(i);
-    const bool moved = !same(p_.position[i], f_[i].x);
+    const bool moved = !same(p_.position[i], caller_position(i));
     if (!moved && same(p_.velocity[i], f_[i].v)) continue;
     check(i);
-    f_[i].v = p_.velocity[i];
+    f_[i] = {p_.position[i], step_start_, p_.velocity[i], f_[i].r};
     if (moved) {
-      f_[i].x = p_.position[i];
       cells_.move(static_cast<std::int32_t>(i), f_[i].x);
       moved_by_caller.push_back(static_cast<std::int32_t>(i));
     }
@@ -262,10 +266,10 @@ std::size_t HardSphereSolver::first_changed(bool& forceless) const {
   constexpr std::size_t kBlock = 64;
   const std::size_t n = p_.size();
   auto difference = [&](std::size_t i) {  // 0 if particle i is as the solver has it
-    const Vec3 x = p_.position[i], v = p_.velocity[i];
+    const Vec3 x = p_.position[i], v = p_.velocity[i], y = caller_position(i);
     const Flight& f = f_[i];
     const Body& b = body_[i];
-    return bit_difference(x.x, f.x.x) | bit_difference(x.y, f.x.y) | bit_difference(x.z, f.x.z) |
+    return bit_difference(x.x, y.x) | bit_difference(x.y, y.y) | bit_difference(x.z, y.z) |
            bit_difference(v.x, f.v.x) | bit_difference(v.y, f.v.y) | bit_difference(v.z, f.v.z) |
            bit_difference(p_.radius[i], f.r) | bit_difference(p_.inv_mass[i], b.inv_mass) |
            bit_difference(p_.inv_inertia[i], b.inv_inertia) |
@@ -380,7 +384,7 @@ void HardSphereSolver::predict_entered(std::int32_t i, int face) {
 // except that of two partners met at exactly the same time the other one may be kept.
 void HardSphereSolver::find_all_events() {
   const std::size_t n = f_.size();
-  pair_best_.assign(n, partner_horizon_);
+  pair_best_.assign(n, partner_horizon_ - now_);
   pair_with_.assign(n, kNoEvent);
   cells_.for_each_half_stencil([&](std::int32_t* list, std::int32_t own, std::int32_t count) {
     for (std::int32_t k = 0; k < own; ++k) {
@@ -465,7 +469,8 @@ void HardSphereSolver::collide_pair(std::int32_t a, std::int32_t b) {
   ++counters_.collisions;
   counters_.sticking_collisions += imp.sticking && !elastic;
   count_collision(a, b, impact, elastic);
-  if (observer_) observer_({now_, a, b, fb.x + fb.r * n, impact, elastic, imp.sticking});
+  if (observer_)
+    observer_({now_ - step_start_, a, b, fb.x + fb.r * n, impact, elastic, imp.sticking});
   if (settings_.check_overlaps) {
     check_overlaps_of(a);
     check_overlaps_of(b);
@@ -504,7 +509,8 @@ void HardSphereSolver::collide_wall(std::int32_t a, int wall) {
   counters_.sticking_collisions += imp.sticking && !elastic;
   count_collision(a, -1, impact, elastic);
   if (observer_)
-    observer_({now_, a, wall_code(wall), fa.x - fa.r * n, impact, elastic, imp.sticking});
+    observer_(
+        {now_ - step_start_, a, wall_code(wall), fa.x - fa.r * n, impact, elastic, imp.sticking});
   if (settings_.check_overlaps) check_overlaps_of(a);
   ++ba.version;
   predict(a);
@@ -567,21 +573,27 @@ void HardSphereSolver::advance(double duration) {
 void HardSphereSolver::start_step(double duration) {
   const std::size_t n = p_.size();
   if (take_state()) predictions_valid_ = false;
-  now_ = 0;
+  now_ = step_start_;
   bool kicked = false;
   for (std::size_t i = 0; i < n && !forceless_; ++i) {
     const Vec3 F = p_.external_force[i];
     if (F.x == 0 && F.y == 0 && F.z == 0) continue;
-    if (!finite(F)) report_bad_particle(i, f_[i].x, f_[i].v, "has a non-finite external force");
+    if (!finite(F))
+      report_bad_particle(i, caller_position(i), f_[i].v, "has a non-finite external force");
+    move_to_now(static_cast<std::int32_t>(i));
     f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
     kicked = true;
   }
   // A kick at the end of the step too (the same forces): no prediction outlives the step.
-  partner_horizon_ = kicked ? duration : INFINITY;
+  partner_horizon_ = kicked ? now_ + duration : INFINITY;
   // The events found first, then queued all at once (a heap built in one pass, not N inserts).
+  // The pair sweep takes every particle at the present.
   const bool all = kicked || !predictions_valid_;
-  if (all) find_all_events();
-  queue_.fill(n, duration, [&](std::size_t i) {
+  if (all) {
+    for (std::size_t i = 0; i < n; ++i) move_to_now(static_cast<std::int32_t>(i));
+    find_all_events();
+  }
+  queue_.fill(n, now_, now_ + duration, [&](std::size_t i) {
     if (!all &&
         static_cast<std::uint32_t>(counters_.flow_steps) - event_[i].predicted_at >= kRefreshSteps)
       find_event(static_cast<std::int32_t>(i));
@@ -591,48 +603,50 @@ void HardSphereSolver::start_step(double duration) {
   predictions_valid_ = true;
 }
 
-// Every particle to the end of the step, the second half kick, the state back to the caller,
-// and the clock restarted at zero for the next step.
-// In a closed box in one pass; with a wall missing, the state is written back only once no
-// particle has left.
+// The clock on to the end of the step, the second half kick and the state back to the caller:
+// positions on the flights' straight lines, velocities of the particles that collided or were
+// kicked (the others' are as the caller has them). With a wall missing, nothing is written
+// back unless no particle has left.
 void HardSphereSolver::finish_step(double duration) {
   const std::size_t n = p_.size();
-  bool kicked = false, outside = false;
   const bool open =
       !std::all_of(box_.walls.begin(), box_.walls.end(), [](const Wall& w) { return w.present; });
-  const bool forces = !forceless_;  // as at the start of the step
-  for (std::size_t i = 0; i < n; ++i) {
-    Flight& f = f_[i];
-    f.x += (duration - f.t) * f.v;
-    f.t = 0;
-    const Vec3 F = forces ? p_.external_force[i] : Vec3{};
-    if (F.x != 0 || F.y != 0 || F.z != 0) {
-      f.v += (0.5 * duration * body_[i].inv_mass) * F;
-      kicked = true;
-    }
-    if (open) {
-      outside |= !box_.contains(f.x);  // only through a missing wall
-    } else {
-      p_.position[i] = f.x;
-      p_.velocity[i] = f.v;
-      body_[i].last_collision -= duration;
-      event_[i].face_time -= duration;
-      event_[i].partner_time -= duration;
-    }
-  }
-  for (std::size_t i = 0; i < n && outside; ++i)
-    if (!box_.contains(f_[i].x)) report_bad_particle(i, f_[i].x, f_[i].v, "left the box");
-  for (std::size_t i = 0; i < n && open; ++i) {
-    p_.position[i] = f_[i].x;
+  step_start_ += duration;
+  for (std::size_t i = 0; i < n && open; ++i)  // only through a missing wall
+    if (const Vec3 x = caller_position(i); !box_.contains(x))
+      report_bad_particle(i, x, f_[i].v, "left the box");
+  now_ = step_start_;
+  if (++steps_since_rebase_ >= kRebaseSteps) rebase();
+  bool kicked = false;
+  for (std::size_t i = 0; i < n && !forceless_; ++i) {  // the same forces as at the start
+    const Vec3 F = p_.external_force[i];
+    if (F.x == 0 && F.y == 0 && F.z == 0) continue;
+    move_to_now(static_cast<std::int32_t>(i));
+    f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
     p_.velocity[i] = f_[i].v;
-    body_[i].last_collision -= duration;
-    event_[i].face_time -= duration;
-    event_[i].partner_time -= duration;
+    kicked = true;
   }
-  now_ = 0;
+  for (const std::int32_t i : step_touched_)
+    p_.velocity[static_cast<std::size_t>(i)] = f_[static_cast<std::size_t>(i)].v;
+  for (std::size_t i = 0; i < n; ++i) p_.position[i] = caller_position(i);
   predictions_valid_ = !kicked;
   elapsed_ += duration;
   ++counters_.flow_steps;
+}
+
+// The clock back to zero at the present: every particle moved to it, every stored time shifted.
+void HardSphereSolver::rebase() {
+  const double t0 = now_;
+  for (std::size_t i = 0; i < f_.size(); ++i) {
+    Flight& f = f_[i];
+    f.x += (t0 - f.t) * f.v;
+    f.t = 0;
+    body_[i].last_collision -= t0;
+    event_[i].face_time -= t0;
+    event_[i].partner_time -= t0;
+  }
+  step_start_ = now_ = 0;
+  steps_since_rebase_ = 0;
 }
 
 double HardSphereSolver::kinetic_energy() const {

@@ -41,7 +41,7 @@ TEST(EventQueue, PopsInTheOrderOfASortedReference) {
     }
     EventQueue q;
     q.reset(n);
-    q.fill(n, 1.0, [&](std::size_t i) { return start[i]; });
+    q.fill(n, 0.0, 1.0, [&](std::size_t i) { return start[i]; });
     ASSERT_EQ(q.size(), ref.order.size());
     for (int turn = 0; turn < 20000 && !ref.order.empty(); ++turn) {
       ASSERT_FALSE(q.empty());
@@ -67,7 +67,7 @@ TEST(EventQueue, SignedZeroHorizonAndRefill) {
   EventQueue q;
   q.reset(4);
   const double first[4] = {0.0, -0.0, 1.0, 1.5};
-  q.fill(4, 1.0, [&](std::size_t i) { return first[i]; });
+  q.fill(4, 0.0, 1.0, [&](std::size_t i) { return first[i]; });
   ASSERT_EQ(q.size(), 3u);
   EXPECT_EQ(q.first(), 0);  // a tie of +0 and -0: the lower particle
   q.set(0, 2.0);            // beyond the horizon: dropped
@@ -79,7 +79,7 @@ TEST(EventQueue, SignedZeroHorizonAndRefill) {
   q.set(1, 1.0);  // at the horizon: queued, after particle 3
   EXPECT_EQ(q.first(), 3);
   const double second[4] = {0.5, 0.25, 0.75, INFINITY};
-  q.fill(4, 1.0, [&](std::size_t i) { return second[i]; });
+  q.fill(4, 0.0, 1.0, [&](std::size_t i) { return second[i]; });
   ASSERT_EQ(q.size(), 3u);
   for (const std::int32_t expected : {1, 0, 2}) {
     ASSERT_EQ(q.first(), expected);

@@ -17,10 +17,12 @@ class EventQueue {
  public:
   // Room for particles 0..n-1, empty, horizon -inf.
   void reset(std::size_t n);
-  // Empties the queue and queues every particle i < n with time_of(i) <= horizon, times >= 0.
+  // Empties the queue and queues every particle i < n with time_of(i) <= horizon, times in
+  // [origin, horizon] (0 <= origin: the present).
   template <class TimeOf>
-  void fill(std::size_t n, double horizon, TimeOf&& time_of) {
+  void fill(std::size_t n, double origin, double horizon, TimeOf&& time_of) {
     clear();
+    origin_ = origin;
     horizon_ = horizon;
     for (std::size_t i = 0; i < n; ++i) {
       const double t = time_of(i);
@@ -58,7 +60,7 @@ class EventQueue {
     std::int32_t slot = 0;     // in the bucket
   };
   std::int32_t bucket_of(double t) const {
-    const double b = t * inv_width_;
+    const double b = (t - origin_) * inv_width_;
     return b < static_cast<double>(last_) ? static_cast<std::int32_t>(b) : last_;
   }
   const std::vector<Entry>& current() const { return buckets_[static_cast<std::size_t>(current_)]; }
@@ -76,7 +78,7 @@ class EventQueue {
   void sift_up(std::int32_t at);
   void sift_down(std::int32_t at);
 
-  double horizon_ = -1.0 / 0.0, inv_width_ = 0;
+  double origin_ = 0, horizon_ = -1.0 / 0.0, inv_width_ = 0;
   std::int32_t last_ = 0;  // the last bucket
   std::int32_t current_ =
       0;  // the earliest bucket with events (or the last); those before are empty

@@ -132,6 +132,9 @@ class HardSphereSolver final : public ParticleCollisions {
   void predict(std::int32_t i);                    // and queued
   void predict_entered(std::int32_t i, int face);  // after a crossing, and queued
   Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }
+  // Where particle i is at the start of the flow step: what the caller is handed, and what it
+  // is compared with.
+  Vec3 caller_position(std::size_t i) const { return f_[i].x + (step_start_ - f_[i].t) * f_[i].v; }
   void move_to_now(std::int32_t i) {
     f_[i].x = position_now(i);
     f_[i].t = now_;
@@ -144,6 +147,7 @@ class HardSphereSolver final : public ParticleCollisions {
   void check_overlaps_of(std::int32_t a) const;
   void start_step(double duration);
   void finish_step(double duration);
+  void rebase();
   [[noreturn]] void report_pile_up(std::uint64_t budget) const;
   [[noreturn]] void report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const;
 
@@ -155,13 +159,14 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<ContactMaterial> pair_material_;  // [species a * n_species + species b]
   std::vector<ContactMaterial> wall_material_;  // [species * 6 + wall]
 
-  // A particle's next events (3.5.1): reaching the face of its cell (or a wall) ahead, and the
+  // A particle's next events (3.5.1, on the solver's clock): reaching the face of its cell (or a
+  // wall) ahead, and the
   // earliest collision with a partner among the cells around (none before partner_horizon_ if
   // partner < 0), with the partner's collision count then. The earlier of the two is queued;
   // a tie goes to the face.
   struct Event {
-    double face_time;     // s since the start of the flow step
-    double partner_time;  // s, the same clock
+    double face_time;     // s
+    double partner_time;  // s
     std::int32_t face;    // a face or wall code (see the .cpp), or none
     std::int32_t partner;
     std::uint32_t partner_version;
@@ -172,7 +177,7 @@ class HardSphereSolver final : public ParticleCollisions {
   // What a collision reads and writes of a particle besides its flight and spin.
   struct Body {
     double inv_mass, inv_inertia;   // kg-1, (kg m2)-1, copied from the ParticleState
-    double last_collision;          // s, same clock as Event::time (TC safeguard)
+    double last_collision;          // s, the solver's clock (TC safeguard)
     double step_impact;             // sum of impact speeds this flow step, m/s
     std::uint32_t version;          // collisions so far, mod 2^32
     std::uint32_t step_collisions;  // this flow step
@@ -189,7 +194,11 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<double> pair_best_;  // scratch of find_all_events()
   std::vector<std::int32_t> pair_with_;
   CellLists cells_;
-  double now_ = 0;  // s since the start of the flow step
+  // The solver's clock, s: set to zero at a setup and every few flow steps (rebase), so the
+  // flights, events and TC times need no shift at every step.
+  double step_start_ = 0;  // the current flow step's start
+  double now_ = 0;
+  std::uint32_t steps_since_rebase_ = 0;
   // Partner collisions are looked for up to this time: the end of a flow step that ends with a
   // kick (every prediction is made anew after it), else forever.
   double partner_horizon_ = INFINITY;
