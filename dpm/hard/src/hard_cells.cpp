@@ -138,9 +138,15 @@ std::int32_t half(const CellGrid& g, const std::int32_t* blocks, const std::ptrd
 // The members of the cells in the layer beyond `face` of the cell at `index` that are among
 // the 27 around it, into take.out.
 template <std::size_t Stride>
-std::int32_t layer(const CellGrid& g, const std::int32_t* blocks, const std::int32_t* index,
-                   int face, Take<Stride> take) {
+std::int32_t layer(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* offsets,
+                   const std::int32_t* index, int face, Take<Stride> take) {
   const std::size_t stride = Stride ? Stride : take.stride;
+  if (inner(g, index)) {  // the 9 cells at offsets from the cell's block
+    const std::int32_t* centre =
+        blocks + static_cast<std::size_t>(g.cell(index[0], index[1], index[2])) * stride;
+    for (int k = 0; k < 9; ++k) take(centre + offsets[k]);
+    return take.count;
+  }
   const int axis = face / 2, u = (axis + 1) % 3, w = (axis + 2) % 3;
   int j[3];
   j[axis] = index[axis] + (face % 2 ? 1 : -1);
@@ -157,7 +163,7 @@ const std::int32_t* CellLists::entered(std::int32_t i, int face, std::int32_t& c
   const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
   std::int32_t* out = around_.data();
   count = by_stride(stride_, [&](auto s) {
-    return layer(grid_, blocks_.data(), index, face, Take<s()>{stride_, out});
+    return layer(grid_, blocks_.data(), layers_[face], index, face, Take<s()>{stride_, out});
   });
   for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
   return out;
@@ -179,8 +185,19 @@ std::int32_t CellLists::half_stencil(int c, std::array<int, 3> index, std::int32
   });
 }
 
-// The offsets from a cell's block to the first (lowest z) blocks of the 9 columns around it.
+// The offsets from a cell's block to the first (lowest z) blocks of the 9 columns around it, to
+// the 13 blocks after it, and to the 9 blocks of the layer beyond each face.
 void CellLists::place_columns() {
+  const std::ptrdiff_t step[3] = {static_cast<std::ptrdiff_t>(grid_.n[1]) * grid_.n[2], grid_.n[2],
+                                  1};
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2, u = (axis + 1) % 3, w = (axis + 2) % 3;
+    int k = 0;
+    for (int du = -1; du <= 1; ++du)
+      for (int dw = -1; dw <= 1; ++dw)
+        layers_[face][k++] = ((face % 2 ? 1 : -1) * step[axis] + du * step[u] + dw * step[w]) *
+                             static_cast<std::ptrdiff_t>(stride_);
+  }
   for (int o = 14; o < 27; ++o)
     forward_[o - 14] = (static_cast<std::ptrdiff_t>(o / 9 - 1) * grid_.n[1] * grid_.n[2] +
                         static_cast<std::ptrdiff_t>((o / 3) % 3 - 1) * grid_.n[2] + (o % 3 - 1)) *

@@ -98,6 +98,7 @@ class CellLists {
   std::vector<std::int32_t> blocks_;
   std::ptrdiff_t columns_[9] = {};            // see place_columns()
   std::ptrdiff_t forward_[13] = {};           // the same for the 13 cells after a cell
+  std::ptrdiff_t layers_[6][9] = {};          // and for the layer beyond each face
   mutable std::vector<std::int32_t> around_;  // scratch of around()
 };
 
