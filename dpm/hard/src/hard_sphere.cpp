@@ -23,8 +23,8 @@ constexpr std::int32_t face_code(int face) {
 
 // The cells are wider than the largest diameter by a margin above the round-off by which a
 // particle's position may stray from its cell: 1e-9 of the diameter, or 1e-12 of the box's
-// largest coordinate (~4,500 ulp there; the moves to the ends of flow steps drift by at most
-// kRefreshSteps ulp), whichever is more.
+// largest coordinate (~4,500 ulp there; the moves to the present drift by at most
+// kRefreshSteps / kRebaseSteps ulp), whichever is more.
 constexpr double kCellMargin = 1e-9, kCoordinateMargin = 1e-12;
 
 // The TC safeguard's collision: elastic and frictionless.
@@ -196,6 +196,7 @@ void HardSphereSolver::setup() {
     body_[i] = {p_.inv_mass[i], p_.inv_inertia[i], last[i], 0.0, 0, 0, p_.species[i]};
   step_touched_.clear();
   omega_backup_.clear();
+  last_collision_backup_.clear();
 
   queue_.reset(n);
   crossings_at_setup_ = counters_.cell_crossings;
@@ -379,7 +380,7 @@ void HardSphereSolver::predict_entered(std::int32_t i, int face) {
 
 // Every particle's next event at the start of a flow step, each pair's time (3.55) computed once
 // for both its particles: the faces and walls first, then the pairs over half the stencil, cell
-// by cell. now_ is 0 and so is every particle's own time, so a pair's time is the same bits from
+// by cell. Every particle has been moved to now_, so a pair's time is the same bits from
 // either side (r and v only change sign): the events are those of find_event for each particle,
 // except that of two partners met at exactly the same time the other one may be kept.
 void HardSphereSolver::find_all_events() {
@@ -414,6 +415,7 @@ void HardSphereSolver::touch(std::size_t i) {
   if (body_[i].step_collisions > 0) return;
   step_touched_.push_back(static_cast<std::int32_t>(i));
   omega_backup_.push_back(p_.omega[i]);
+  last_collision_backup_.push_back(body_[i].last_collision);
 }
 
 void HardSphereSolver::count_collision(std::int32_t a, std::int32_t b, double impact,
@@ -534,6 +536,7 @@ void HardSphereSolver::advance(double duration) {
   }
   step_touched_.clear();
   omega_backup_.clear();
+  last_collision_backup_.clear();
   step_collision_count_ = 0;
   step_elastic_ = 0;
   try {
@@ -561,8 +564,11 @@ void HardSphereSolver::advance(double duration) {
     }
     finish_step(duration);
   } catch (...) {
-    for (std::size_t k = step_touched_.size(); k-- > 0;)  // the spins of the step's start
-      p_.omega[static_cast<std::size_t>(step_touched_[k])] = omega_backup_[k];
+    for (std::size_t k = step_touched_.size(); k-- > 0;) {  // spins and TC clocks of its start
+      const auto i = static_cast<std::size_t>(step_touched_[k]);
+      p_.omega[i] = omega_backup_[k];
+      body_[i].last_collision = last_collision_backup_[k];
+    }
     ready_ = false;  // the solver's own state is mid-step: start afresh if called again
     throw;
   }
@@ -611,10 +617,11 @@ void HardSphereSolver::finish_step(double duration) {
   const std::size_t n = p_.size();
   const bool open =
       !std::all_of(box_.walls.begin(), box_.walls.end(), [](const Wall& w) { return w.present; });
+  for (std::size_t i = 0; i < n && open; ++i) {  // only through a missing wall
+    const Vec3 x = f_[i].x + (step_start_ + duration - f_[i].t) * f_[i].v;
+    if (!box_.contains(x)) report_bad_particle(i, x, f_[i].v, "left the box");
+  }
   step_start_ += duration;
-  for (std::size_t i = 0; i < n && open; ++i)  // only through a missing wall
-    if (const Vec3 x = caller_position(i); !box_.contains(x))
-      report_bad_particle(i, x, f_[i].v, "left the box");
   now_ = step_start_;
   if (++steps_since_rebase_ >= kRebaseSteps) rebase();
   bool kicked = false;

@@ -27,38 +27,40 @@ struct Reference {
 
 }  // namespace
 
+// Also with the buckets starting later than 0 (the solver's clock runs on over flow steps).
 TEST(EventQueue, PopsInTheOrderOfASortedReference) {
-  for (const std::size_t n :
-       {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{1000}}) {
-    std::mt19937_64 rng(7 + n);
-    // Times on a coarse grid, so that ties are common; a quarter beyond the horizon of 1.
-    auto draw = [&]() { return static_cast<double>(rng() % 40) / 30.0; };
-    Reference ref{{}, std::vector<double>(n, INFINITY), 1.0};
-    std::vector<double> start(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      start[i] = draw();
-      ref.set(static_cast<std::int32_t>(i), start[i]);
-    }
-    EventQueue q;
-    q.reset(n);
-    q.fill(n, 0.0, 1.0, [&](std::size_t i) { return start[i]; });
-    ASSERT_EQ(q.size(), ref.order.size());
-    for (int turn = 0; turn < 20000 && !ref.order.empty(); ++turn) {
-      ASSERT_FALSE(q.empty());
-      ASSERT_EQ(q.first(), ref.order.begin()->second) << "turn " << turn << ", n " << n;
-      ASSERT_EQ(q.first_time(), ref.order.begin()->first);
-      const std::int32_t first = q.first();
-      const double later = ref.order.begin()->first + draw() / 4;  // popped: its next event
-      q.set(first, later);
-      ref.set(first, later);
-      const auto other = static_cast<std::int32_t>(rng() % n);  // any other particle moves too
-      const double t = draw();
-      q.set(other, t);
-      ref.set(other, t);
+  for (const double origin : {0.0, 5.0})
+    for (const std::size_t n :
+         {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{1000}}) {
+      std::mt19937_64 rng(7 + n);
+      // Times on a coarse grid, so that ties are common; a quarter beyond the horizon.
+      auto draw = [&]() { return origin + static_cast<double>(rng() % 40) / 30.0; };
+      Reference ref{{}, std::vector<double>(n, INFINITY), origin + 1.0};
+      std::vector<double> start(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        start[i] = draw();
+        ref.set(static_cast<std::int32_t>(i), start[i]);
+      }
+      EventQueue q;
+      q.reset(n);
+      q.fill(n, origin, origin + 1.0, [&](std::size_t i) { return start[i]; });
       ASSERT_EQ(q.size(), ref.order.size());
+      for (int turn = 0; turn < 20000 && !ref.order.empty(); ++turn) {
+        ASSERT_FALSE(q.empty());
+        ASSERT_EQ(q.first(), ref.order.begin()->second) << "turn " << turn << ", n " << n;
+        ASSERT_EQ(q.first_time(), ref.order.begin()->first);
+        const std::int32_t first = q.first();
+        const double later = ref.order.begin()->first + (draw() - origin) / 4;  // its next event
+        q.set(first, later);
+        ref.set(first, later);
+        const auto other = static_cast<std::int32_t>(rng() % n);  // any other particle moves too
+        const double t = draw();
+        q.set(other, t);
+        ref.set(other, t);
+        ASSERT_EQ(q.size(), ref.order.size());
+      }
+      EXPECT_EQ(q.empty(), ref.order.empty());
     }
-    EXPECT_EQ(q.empty(), ref.order.empty());
-  }
 }
 
 // A -0 time is a 0 (the heap orders times by their bits), a time at the horizon is queued and

@@ -176,6 +176,47 @@ TEST(Guards, ChangesAfterASignOfZeroAreTaken) {
   EXPECT_NEAR(solver.kinetic_energy(), given, 1e-12 * given);
 }
 
+// The solver's clock runs on over flow steps and is set back every few (hard_sphere.cpp): a
+// change by the caller after many steps, past such a rebase, is taken like one after the
+// first. Two lone spheres go on from where the caller put them on straight lines, to
+// round-off; a gas whose speeds the caller halves keeps a quarter of its energy, and no pair
+// ever overlaps.
+TEST(Guards, ChangesLateInARunAreTaken) {
+  ParticleState p;
+  p.add(0, {0.005, 0.01, 0.05}, {0.01, 0, 0}, 1.245e-3, 0, 2526);
+  p.add(1, {0.015, 0.01, 0.15}, {0, 0, 0}, 1.245e-3, 0, 2526);
+  HardSphereSettings s;
+  s.gravity = {0, 0, 0};
+  HardSphereSolver lone(p, tall_box(), elastic(), {0}, s);
+  for (int k = 0; k < 45; ++k) lone.advance(kStep);
+  const std::size_t a = p.id[0] == 0 ? 0 : 1, b = 1 - a;
+  const Vec3 xa{0.01, 0.01, 0.1}, va{0, 0, 0.1}, vb{0.02, 0, 0}, xb = p.position[b];
+  p.position[a] = xa;
+  p.velocity[a] = va;
+  p.velocity[b] = vb;
+  for (int k = 1; k <= 40; ++k) {
+    lone.advance(kStep);
+    ASSERT_LT(norm(p.position[a] - (xa + (k * kStep) * va)), 1e-15) << "step " << k;
+    ASSERT_LT(norm(p.position[b] - (xb + (k * kStep) * vb)), 1e-15) << "step " << k;
+  }
+  EXPECT_EQ(lone.counters().collisions + lone.counters().wall_collisions, 0u);
+
+  Gas gas = make_gas(500, 0.2, 1.0, 8);
+  s.check_overlaps = true;
+  HardSphereSolver solver(gas.p, gas.box, elastic(), {0}, s);
+  for (int k = 0; k < 45; ++k) solver.advance(kStep);
+  for (Vec3& v : gas.p.velocity) v = 0.5 * v;
+  const double given = solver.kinetic_energy();
+  double worst = -INFINITY;
+  for (int k = 0; k < 100; ++k) {
+    solver.advance(kStep);
+    worst = std::max(worst, worst_pair_overlap(gas.p, gas.box));
+  }
+  EXPECT_GT(solver.counters().collisions, 1000u);
+  EXPECT_NEAR(solver.kinetic_energy(), given, 1e-12 * given);
+  EXPECT_LT(worst, kOverlapTolerance);
+}
+
 // The run loop's view: both contact models behind ParticleCollisions (the soft one through the
 // adapter) run the same head-on elastic collision in flow steps and agree.
 TEST(Interface, HardAndSoftRunBehindParticleCollisions) {

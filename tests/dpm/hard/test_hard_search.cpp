@@ -48,7 +48,7 @@ std::vector<Met> collisions(double skin, bool gravity, std::size_t count) {
 }
 
 void expect_same_collisions(bool gravity) {
-  constexpr std::size_t kCount = 3000;  // five per sphere
+  constexpr std::size_t kCount = 3000;  // each sphere in about ten
   const std::vector<Met> narrow = collisions(0, gravity, kCount);
   const std::vector<Met> wide = collisions(1.5 * 2 * kGasRadius, gravity, kCount);
   for (std::size_t k = 0; k < kCount; ++k) {

@@ -5,7 +5,8 @@
 // the box is cut into cells at least as wide as the largest diameter, and a particle's partners
 // are the members of the 27 cells around its own: spheres whose cells are farther apart cannot
 // touch. Reaching a face of its cell is an event of the search like a collision (whatever the
-// speed); the particle then joins the cell beyond and predicts anew. A particle's cell is the
+// speed); the particle then joins the cell beyond and looks for partners in the layer of cells
+// that came within reach (the others' are as they were). A particle's cell is the
 // one its events put it in, not the one its rounded position falls in, so membership never
 // flickers at a face; the cells are made wider than the diameter by a margin far above the
 // round-off between the two.
@@ -49,7 +50,7 @@ class CellLists {
   double face(int axis, int k) const { return grid_.lower[axis] + k * grid_.width[axis]; }
   // The members of the 27 cells around particle i's, i among them: [around(i), + count), then
   // three copies of i (padding for groups of four). Valid until the next call of around(),
-  // for_each_half_stencil(), cross() or move().
+  // entered(), for_each_half_stencil(), cross() or move().
   const std::int32_t* around(std::int32_t i, std::int32_t& count) const;
   // After particle i went through `face` into its cell: the members of the cells that came
   // among the 27 around it (the layer of up to 9 on the far side), then three copies of i.

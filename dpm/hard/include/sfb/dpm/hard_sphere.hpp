@@ -6,19 +6,20 @@
 // thesis's accelerations applied at flow-step boundaries, split so that free flight under a
 // constant force is exact (docs/hard-sphere.md compares this with one full kick).
 //
-// The search (3.5.1): every particle has one next event — a collision with a partner from the
-// cells around its own (3.55), with a wall, or reaching a face of its cell (hard_cells.hpp) — in
-// an event queue (event_queue.hpp). Particles are moved lazily: each keeps the time it was last
-// moved to, and only the particles of an event are moved. After an event only the affected
-// predictions are redone: its particles' own at once, and those of the particles that had one of
-// them as their next partner when their turn comes (each prediction remembers its partner's
+// The search (3.5.1): every particle has two next events — a collision with a partner from the
+// cells around its own (3.55), and reaching a face of its cell (hard_cells.hpp) or a wall — and
+// the earlier is in an event queue (event_queue.hpp). Particles are moved lazily: each keeps the
+// time it was last moved to, and only the particles of an event are moved. After an event only the
+// affected predictions are redone: its particles' own at once, and those of the particles that had
+// one of them as their next partner when their turn comes (each prediction remembers its partner's
 // collision count, and a changed count sends the particle back to predict again). This is the
 // thesis's update of "only the collision times affected by the collision", done lazily: a
 // stale prediction is never later than its particle's true next event with an unchanged
 // partner, and the changed partner predicted anew covers the pair. A particle keeps its
 // earliest partner beside its face, so a cell change, which leaves its course as it was, looks
 // only at the partners in the layer of cells that came within reach. At the end of the flow
-// step every particle is moved to its end.
+// step the caller is handed every particle's position on its straight line; the particles
+// themselves are moved to the present only every few flow steps (the solver's clock runs on).
 //
 // Safeguards (thesis 3.3: lasting contacts become countless tiny collisions):
 // - TC model (Luding & McNamara 1998): a collision involving a particle that already collided
@@ -187,8 +188,9 @@ class HardSphereSolver final : public ParticleCollisions {
   std::vector<Flight> f_;
   std::vector<Event> event_;
   std::vector<Body> body_;
-  std::vector<std::int32_t> step_touched_;  // the particles that collided this step
-  std::vector<Vec3> omega_backup_;          // and their spins at its start
+  std::vector<std::int32_t> step_touched_;     // the particles that collided this step
+  std::vector<Vec3> omega_backup_;             // and their spins at its start
+  std::vector<double> last_collision_backup_;  // and their TC clocks
   std::uint64_t step_elastic_ = 0;
   EventQueue queue_;
   std::vector<double> pair_best_;  // scratch of find_all_events()
