@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#include <unordered_map>
 
 namespace sfb::dpm {
 
@@ -37,53 +38,36 @@ void CellLists::build(const std::vector<Vec3>& x, const CellGrid& grid) {
   const std::size_t n = x.size();
   grid_ = grid;
   place_.resize(n);
-  std::vector<std::int32_t> members(grid_.cells(), 0);
-  std::int32_t fullest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    Place& p = place_[i];
-    for (int axis = 0; axis < 3; ++axis) p.index[axis] = grid_.index(x[i], axis);
-    const auto c = static_cast<std::size_t>(grid_.cell(p.index[0], p.index[1], p.index[2]));
-    fullest = std::max(fullest, ++members[c]);
-  }
-  // A power of two, so that around() copies a block of a size known when compiled.
-  stride_ = 4;
-  while (static_cast<std::int32_t>(stride_) - 1 < fullest + 1) stride_ *= 2;
-  blocks_.assign((grid_.cells() + 1) * stride_, 0);  // + 1: what around() reads past the last
-  around_.assign(27 * stride_, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int axis = 0; axis < 3; ++axis) place_[i].index[axis] = grid_.index(x[i], axis);
+  blocks_.assign((grid_.cells() + 1) * kStride, 0);  // + 1: what around() reads past the last
+  overflow_.clear();
+  fullest_ = 0;
+  around_.assign(27 * kInBlock + 8, -1);
   place_columns();
   for (std::size_t i = 0; i < n; ++i) link(static_cast<std::int32_t>(i));
 }
 
 namespace {
 
-// Appends a cell's members to out[count ..]: the block's slots copied whole, with the next
-// block's count after them (one copy of a size known when compiled), and the count advanced by
-// the members, with no branch on how many there are.
-template <std::size_t Stride>
+// Appends a cell's members to out[count ..]: the block's three slots copied whole, with the
+// next block's count after them (one 16-byte copy), and the count advanced by the members; a
+// cell of more than three (rare: cells are about a diameter wide) adds the rest from its
+// overflow list.
 struct Take {
-  std::size_t stride;
+  const std::int32_t* blocks;
+  const std::unordered_map<std::int32_t, std::vector<std::int32_t>>* overflow;
   std::int32_t* out;
   std::int32_t count = 0;
   [[gnu::always_inline]] void operator()(const std::int32_t* b) {
-    std::memcpy(out + count, b + 1, (Stride ? Stride : stride) * sizeof(std::int32_t));
+    std::memcpy(out + count, b + 1, kStride * sizeof(std::int32_t));
+    if (b[0] > kInBlock) [[unlikely]] {
+      const auto& more = overflow->at(static_cast<std::int32_t>((b - blocks) / kStride));
+      std::copy(more.begin(), more.end(), out + count + kInBlock);
+    }
     count += b[0];
   }
 };
-
-// f(std::integral_constant<std::size_t, S>) with S = the stride if it is a common one, else 0.
-template <class F>
-auto by_stride(std::size_t stride, F&& f) {
-  switch (stride) {
-    case 4:
-      return f(std::integral_constant<std::size_t, 4>{});
-    case 8:
-      return f(std::integral_constant<std::size_t, 8>{});
-    case 16:
-      return f(std::integral_constant<std::size_t, 16>{});
-    default:
-      return f(std::integral_constant<std::size_t, 0>{});
-  }
-}
 
 bool inner(const CellGrid& g, const std::int32_t* index) {
   return index[0] > 0 && index[0] + 1 < g.n[0] && index[1] > 0 && index[1] + 1 < g.n[1] &&
@@ -92,10 +76,9 @@ bool inner(const CellGrid& g, const std::int32_t* index) {
 
 // The members of the cells (ix - 1 .. ix + 1, iy - 1 .. iy + 1, iz - 1 .. iz + 1) within the
 // grid, into take.out.
-template <std::size_t Stride>
 std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* columns,
-                    const std::int32_t* index, Take<Stride> take) {
-  const std::size_t stride = Stride ? Stride : take.stride;
+                    const std::int32_t* index, Take take) {
+  constexpr std::size_t stride = kStride;
   const std::int32_t* centre =
       blocks + static_cast<std::size_t>(g.cell(index[0], index[1], index[2])) * stride;
   if (inner(g, index)) {  // the 9 columns of 3 blocks along z, adjacent in memory
@@ -117,10 +100,9 @@ std::int32_t gather(const CellGrid& g, const std::int32_t* blocks, const std::pt
 }
 
 // The members of cell c, then those of the 13 cells after it (see for_each_half_stencil).
-template <std::size_t Stride>
 std::int32_t half(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* forward,
-                  int c, const std::int32_t* index, Take<Stride> take) {
-  const std::size_t stride = Stride ? Stride : take.stride;
+                  int c, const std::int32_t* index, Take take) {
+  constexpr std::size_t stride = kStride;
   const std::int32_t* centre = blocks + static_cast<std::size_t>(c) * stride;
   take(centre);
   if (inner(g, index)) {
@@ -137,10 +119,9 @@ std::int32_t half(const CellGrid& g, const std::int32_t* blocks, const std::ptrd
 
 // The members of the cells in the layer beyond `face` of the cell at `index` that are among
 // the 27 around it, into take.out.
-template <std::size_t Stride>
 std::int32_t layer(const CellGrid& g, const std::int32_t* blocks, const std::ptrdiff_t* offsets,
-                   const std::int32_t* index, int face, Take<Stride> take) {
-  const std::size_t stride = Stride ? Stride : take.stride;
+                   const std::int32_t* index, int face, Take take) {
+  constexpr std::size_t stride = kStride;
   if (inner(g, index)) {  // the 9 cells at offsets from the cell's block
     const std::int32_t* centre =
         blocks + static_cast<std::size_t>(g.cell(index[0], index[1], index[2])) * stride;
@@ -162,9 +143,8 @@ std::int32_t layer(const CellGrid& g, const std::int32_t* blocks, const std::ptr
 const std::int32_t* CellLists::entered(std::int32_t i, int face, std::int32_t& count) const {
   const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
   std::int32_t* out = around_.data();
-  count = by_stride(stride_, [&](auto s) {
-    return layer(grid_, blocks_.data(), layers_[face], index, face, Take<s()>{stride_, out});
-  });
+  count = layer(grid_, blocks_.data(), layers_[face], index, face,
+                Take{blocks_.data(), &overflow_, out});
   for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
   return out;
 }
@@ -172,17 +152,14 @@ const std::int32_t* CellLists::entered(std::int32_t i, int face, std::int32_t& c
 const std::int32_t* CellLists::around(std::int32_t i, std::int32_t& count) const {
   const std::int32_t* index = place_[static_cast<std::size_t>(i)].index;
   std::int32_t* out = around_.data();
-  count = by_stride(stride_, [&](auto s) {
-    return gather(grid_, blocks_.data(), columns_, index, Take<s()>{stride_, out});
-  });
+  count = gather(grid_, blocks_.data(), columns_, index, Take{blocks_.data(), &overflow_, out});
   for (int k = 0; k < 3; ++k) out[count + k] = i;  // the padding
   return out;
 }
 
 std::int32_t CellLists::half_stencil(int c, std::array<int, 3> index, std::int32_t* out) const {
-  return by_stride(stride_, [&](auto s) {
-    return half(grid_, blocks_.data(), forward_, c, index.data(), Take<s()>{stride_, out});
-  });
+  return half(grid_, blocks_.data(), forward_, c, index.data(),
+              Take{blocks_.data(), &overflow_, out});
 }
 
 // The offsets from a cell's block to the first (lowest z) blocks of the 9 columns around it, to
@@ -196,18 +173,18 @@ void CellLists::place_columns() {
     for (int du = -1; du <= 1; ++du)
       for (int dw = -1; dw <= 1; ++dw)
         layers_[face][k++] = ((face % 2 ? 1 : -1) * step[axis] + du * step[u] + dw * step[w]) *
-                             static_cast<std::ptrdiff_t>(stride_);
+                             static_cast<std::ptrdiff_t>(kStride);
   }
   for (int o = 14; o < 27; ++o)
     forward_[o - 14] = (static_cast<std::ptrdiff_t>(o / 9 - 1) * grid_.n[1] * grid_.n[2] +
                         static_cast<std::ptrdiff_t>((o / 3) % 3 - 1) * grid_.n[2] + (o % 3 - 1)) *
-                       static_cast<std::ptrdiff_t>(stride_);
+                       static_cast<std::ptrdiff_t>(kStride);
   int k = 0;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       columns_[k++] = (static_cast<std::ptrdiff_t>(dx) * grid_.n[1] * grid_.n[2] +
                        static_cast<std::ptrdiff_t>(dy) * grid_.n[2] - 1) *
-                      static_cast<std::ptrdiff_t>(stride_);
+                      static_cast<std::ptrdiff_t>(kStride);
 }
 
 void CellLists::cross(std::int32_t i, int face) {
@@ -226,33 +203,39 @@ void CellLists::move(std::int32_t i, Vec3 x) {
 void CellLists::link(std::int32_t i) {
   Place& p = place_[static_cast<std::size_t>(i)];
   const int c = grid_.cell(p.index[0], p.index[1], p.index[2]);
-  if (static_cast<std::size_t>(block(c)[0]) == stride_ - 1) grow();
   std::int32_t* b = block(c);
   p.slot = b[0]++;
-  b[1 + p.slot] = i;
+  if (p.slot < kInBlock) {
+    b[1 + p.slot] = i;
+    return;
+  }
+  overflow_[c].push_back(i);  // at p.slot - kInBlock
+  if (b[0] > fullest_) {
+    fullest_ = b[0];
+    around_.assign(27 * static_cast<std::size_t>(fullest_) + 8, -1);
+  }
 }
 
+// The last member takes i's slot.
 void CellLists::unlink(std::int32_t i) {
   const Place& p = place_[static_cast<std::size_t>(i)];
-  std::int32_t* b = block(grid_.cell(p.index[0], p.index[1], p.index[2]));
-  const std::int32_t last = b[b[0]--];  // the last member takes i's slot
-  b[1 + p.slot] = last;
-  place_[static_cast<std::size_t>(last)].slot = p.slot;
-}
-
-void CellLists::grow() {
-  const std::size_t stride = 2 * stride_;
-  std::vector<std::int32_t> blocks((grid_.cells() + 1) * stride, 0);
-  for (std::size_t c = 0; c < grid_.cells(); ++c)
-    std::copy_n(blocks_.data() + c * stride_, stride_, blocks.data() + c * stride);
-  blocks_.swap(blocks);
-  stride_ = stride;
-  around_.assign(27 * stride_, -1);
-  place_columns();
+  const int c = grid_.cell(p.index[0], p.index[1], p.index[2]);
+  std::int32_t* b = block(c);
+  const std::int32_t last_slot = --b[0];
+  std::int32_t& last = last_slot < kInBlock ? b[1 + last_slot] : overflow_.at(c).back();
+  const std::int32_t moved = last;
+  if (p.slot < kInBlock)
+    b[1 + p.slot] = moved;
+  else
+    overflow_.at(c)[static_cast<std::size_t>(p.slot - kInBlock)] = moved;
+  place_[static_cast<std::size_t>(moved)].slot = p.slot;
+  if (last_slot >= kInBlock) overflow_.at(c).pop_back();
 }
 
 std::size_t CellLists::bytes() const {
-  return place_.capacity() * sizeof(Place) + (blocks_.capacity() + around_.capacity()) * 4;
+  std::size_t more = 0;
+  for (const auto& [cell, members] : overflow_) more += 32 + members.capacity() * 4;
+  return place_.capacity() * sizeof(Place) + (blocks_.capacity() + around_.capacity()) * 4 + more;
 }
 
 }  // namespace sfb::dpm

@@ -1,7 +1,7 @@
 // The cell lists of the hard-sphere search (hard_cells.hpp) against brute force: the members of
 // the 27 cells around a particle, every adjacent pair once in the half-stencil sweep, and both
-// after crowding a cell far beyond its first capacity (the blocks grow, past the sizes the copies
-// are compiled for) and after crossings.
+// after crowding a cell far beyond the three members its block holds (the rest go to its
+// overflow list) and after crossings, also out of the crowded cell.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,7 +87,7 @@ TEST(HardCells, NeighboursAndPairsMatchBruteForce) {
   for (std::int32_t i = 0; i < n; i += 7) expect_around(cells, i, n);
   expect_half_stencil(cells, n);
 
-  // Forty particles into one cell: the blocks grow twice past 16 slots (the general copy).
+  // Forty particles into one cell: 37 of them in its overflow list.
   for (std::int32_t i = 0; i < 40; ++i) cells.move(i, {0.011, 0.004, 0.016});
   for (std::int32_t i = 0; i < n; i += 5) expect_around(cells, i, n);
   expect_half_stencil(cells, n);

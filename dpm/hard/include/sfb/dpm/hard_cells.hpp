@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "sfb/dpm/box_walls.hpp"
@@ -26,6 +27,10 @@ namespace sfb::dpm {
 // dilute gas's predictions cheaper and its crossings more frequent; the choice is measured in
 // docs/accuracy-vs-cost.md). Points outside go to the nearest cell.
 inline constexpr double kMaxCellsPerParticle = 4;
+// A cell's block: its count and three members (most cells of a diameter hold fewer; the rest of
+// a fuller one is kept aside), 16 bytes, so the blocks of a gas at phi = 0.3 fit in 0.6 MB.
+inline constexpr std::size_t kStride = 4;
+inline constexpr std::int32_t kInBlock = 3;
 struct CellGrid {
   int n[3] = {1, 1, 1};
   Vec3 lower, width, inv_width;
@@ -65,7 +70,7 @@ class CellLists {
       for (int iy = 0; iy < grid_.n[1]; ++iy)
         for (int iz = 0; iz < grid_.n[2]; ++iz) {
           const int c = grid_.cell(ix, iy, iz);
-          const std::int32_t own = blocks_[static_cast<std::size_t>(c) * stride_];
+          const std::int32_t own = blocks_[static_cast<std::size_t>(c) * kStride];
           if (own == 0) continue;
           std::int32_t* list = around_.data();
           visit(list, own, half_stencil(c, {ix, iy, iz}, list));
@@ -79,11 +84,10 @@ class CellLists {
 
  private:
   std::int32_t* block(int cell) {
-    return blocks_.data() + static_cast<std::size_t>(cell) * stride_;
+    return blocks_.data() + static_cast<std::size_t>(cell) * kStride;
   }
   void link(std::int32_t i);
   void unlink(std::int32_t i);
-  void grow();
   void place_columns();
   std::int32_t half_stencil(int c, std::array<int, 3> index, std::int32_t* out) const;
 
@@ -93,10 +97,12 @@ class CellLists {
     std::int32_t slot;      // in the cell's block
   };
   std::vector<Place> place_;
-  // Cell c's block: blocks_[c stride_] = members m, then the m members; room for stride_ - 1.
-  // One block more at the end, read (not used) by the whole-block copies of the last cell.
-  std::size_t stride_ = 0;
+  // Cell c's block: blocks_[c kStride] = members m, then the first kInBlock members; members
+  // kInBlock .. m - 1 in overflow_[c]. One block more at the end, read (not used) by the
+  // whole-block copies of the last cell.
   std::vector<std::int32_t> blocks_;
+  std::unordered_map<std::int32_t, std::vector<std::int32_t>> overflow_;
+  std::int32_t fullest_ = 0;                  // the most members a cell has had (sizes around_)
   std::ptrdiff_t columns_[9] = {};            // see place_columns()
   std::ptrdiff_t forward_[13] = {};           // the same for the 13 cells after a cell
   std::ptrdiff_t layers_[6][9] = {};          // and for the layer beyond each face
