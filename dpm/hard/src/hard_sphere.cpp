@@ -154,6 +154,11 @@ void HardSphereSolver::set_gravity_forces() {
 double HardSphereSolver::min_cell_width() const {
   double r_max = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) r_max = std::max(r_max, p_.radius[i]);
+  return width_for(r_max);
+}
+
+// The cells' least width for spheres of radius up to r_max.
+double HardSphereSolver::width_for(double r_max) const {
   double coordinate = 0;
   for (int axis = 0; axis < 3; ++axis)
     coordinate = std::max({coordinate, std::abs(box_.lower[axis]), std::abs(box_.upper[axis])});
@@ -205,10 +210,10 @@ void HardSphereSolver::setup() {
 }
 
 // Takes the caller's particle state at the start of a flow step: a full setup on the first
-// step, after particles were added, removed, resized or changed mass or species, and when many have
-// changed cells since the last setup (kCrossingsPerSort); otherwise only the particles the caller
-// moved join the cells they are in now, and any change of a position or velocity means new
-// predictions.
+// step, after particles were added or removed, when one grew beyond what the cells allow, and
+// when many have changed cells since the last setup (kCrossingsPerSort); otherwise the
+// particles the caller changed are taken in place (the moved ones join the cells they are in
+// now), and any change means new predictions.
 bool HardSphereSolver::take_state() {
   const std::size_t n = p_.size();
   auto check = [&](std::size_t i) {
@@ -222,15 +227,9 @@ bool HardSphereSolver::take_state() {
   bool rebuild = !ready_ || f_.size() != n ||
                  static_cast<double>(counters_.cell_crossings - crossings_at_setup_) >
                      kCrossingsPerSort * static_cast<double>(n);
-  std::size_t first = n;  // the first particle the caller changed since the last step
   forceless_ = false;
-  if (!rebuild) {
-    const std::size_t k = first_changed(forceless_);
-    if (k < n) {
-      rebuild = !same_body(k);
-      if (!same(p_.position[k], caller_position(k)) || !same(p_.velocity[k], f_[k].v)) first = k;
-    }
-  }
+  // The first particle the caller changed since the last step.
+  const std::size_t first = rebuild ? n : first_changed(forceless_);
   if (rebuild) {
     for (std::size_t i = 0; i < n; ++i) check(i);
     setup();
@@ -238,11 +237,16 @@ bool HardSphereSolver::take_state() {
   }
   std::vector<std::int32_t> moved_by_caller;
   for (std::size_t i = first; i < n; ++i) {
-    rebuild = rebuild || !same_body(i);
+    const bool reshaped = !same_body(i);  // grown by droplets, say: taken in place if it fits
+    rebuild = rebuild || (reshaped && !(width_for(p_.radius[i]) <= cell_width()));
     const bool moved = !same(p_.position[i], caller_position(i));
-    if (!moved && same(p_.velocity[i], f_[i].v)) continue;
+    if (!moved && !reshaped && same(p_.velocity[i], f_[i].v)) continue;
     check(i);
-    f_[i] = {p_.position[i], step_start_, p_.velocity[i], f_[i].r};
+    f_[i] = {p_.position[i], step_start_, p_.velocity[i], p_.radius[i]};
+    Body& b = body_[i];
+    b.inv_mass = p_.inv_mass[i];
+    b.inv_inertia = p_.inv_inertia[i];
+    b.species = p_.species[i];
     if (moved) {
       cells_.move(static_cast<std::int32_t>(i), f_[i].x);
       moved_by_caller.push_back(static_cast<std::int32_t>(i));

@@ -217,6 +217,41 @@ TEST(Guards, ChangesLateInARunAreTaken) {
   EXPECT_LT(worst, kOverlapTolerance);
 }
 
+// A sphere the caller grows between flow steps (as droplets do): within what the search cells
+// allow it is taken in place, beyond it with a new set-up. Either way the head-on pair meets
+// when the gap closes at the new radius and leaves with the elastic velocities of the new
+// masses.
+TEST(Guards, GrownSpheresCollideAtTheirNewSize) {
+  for (const double grown : {1.5e-3, 2e-3}) {  // cells of 3.125 mm: in place, then a set-up
+    ParticleState p;
+    p.add(0, {0.004, 0.01, 0.1}, {0.1, 0, 0}, 1.245e-3, 0, 2526);
+    p.add(1, {0.016, 0.01, 0.1}, {-0.1, 0, 0}, 1.245e-3, 0, 2526);
+    HardSphereSettings s;
+    s.gravity = {0, 0, 0};
+    HardSphereSolver solver(p, tall_box(), elastic(), {0}, s);
+    double start = 0, met = -1;
+    solver.set_observer([&](const CollisionEvent& e) {
+      if (met < 0) met = start + e.time;
+    });
+    for (int k = 0; k < 10; ++k, start += kStep) solver.advance(kStep);
+    ASSERT_NEAR(solver.cell_width(), 3.125e-3, 1e-12);
+    const std::size_t a = p.id[0] == 0 ? 0 : 1, b = 1 - a;
+    const double m = 2526 * 4.0 / 3.0 * M_PI * grown * grown * grown;
+    p.radius[a] = grown;
+    p.mass[a] = m;
+    p.inv_mass[a] = 1 / m;
+    p.inv_inertia[a] = 1 / (0.4 * m * grown * grown);
+    while (met < 0 && start < 0.1) {
+      solver.advance(kStep);
+      start += kStep;
+    }
+    EXPECT_NEAR(met, (0.012 - grown - 1.245e-3) / 0.2, 1e-12) << "radius " << grown;
+    const double mb = p.mass[b], va = ((m - mb) * 0.1 - 2 * mb * 0.1) / (m + mb);
+    const std::size_t a_now = p.id[0] == 0 ? 0 : 1;
+    EXPECT_NEAR(p.velocity[a_now].x, va, 1e-12) << "radius " << grown;
+  }
+}
+
 // The run loop's view: both contact models behind ParticleCollisions (the soft one through the
 // adapter) run the same head-on elastic collision in flow steps and agree.
 TEST(Interface, HardAndSoftRunBehindParticleCollisions) {

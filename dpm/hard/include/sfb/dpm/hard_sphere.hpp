@@ -118,6 +118,7 @@ class HardSphereSolver final : public ParticleCollisions {
  private:
   void check_start() const;
   double min_cell_width() const;
+  double width_for(double r_max) const;
   void setup();
   bool take_state();
   bool same_body(std::size_t i) const;
