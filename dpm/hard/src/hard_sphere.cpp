@@ -646,6 +646,7 @@ void HardSphereSolver::finish_step(double duration) {
 }
 
 // The clock back to zero at the present: every particle moved to it, every stored time shifted.
+// Only between steps (the queue is empty then; partner_horizon_ is set anew by the next step).
 void HardSphereSolver::rebase() {
   const double t0 = now_;
   for (std::size_t i = 0; i < f_.size(); ++i) {
