@@ -349,7 +349,7 @@ void HardSphereSolver::set_event(std::int32_t i, Next face, Next partner) {
 // the cells around (eq. 3.55).
 void HardSphereSolver::find_event(std::int32_t i) {
   const Flight& a = f_[static_cast<std::size_t>(i)];
-  const Vec3 x = a.x + (now_ - a.t) * a.v;
+  const Vec3 x = position_now(i);
   std::int32_t count = 0;
   const std::int32_t* const first = cells_.around(i, count);
   const PartnerCollision partner = earliest_partner_collision(
@@ -363,7 +363,7 @@ void HardSphereSolver::find_event(std::int32_t i) {
 // stands, and only the partners in the cells that came within reach can come before it.
 void HardSphereSolver::predict_entered(std::int32_t i, int face) {
   const Flight& a = f_[static_cast<std::size_t>(i)];
-  const Vec3 x = a.x + (now_ - a.t) * a.v;
+  const Vec3 x = position_now(i);
   Event& e = event_[static_cast<std::size_t>(i)];
   const Next ahead = face_or_wall(i, x);
   e.face_time = now_ + ahead.s;
@@ -622,7 +622,7 @@ void HardSphereSolver::finish_step(double duration) {
   const bool open =
       !std::all_of(box_.walls.begin(), box_.walls.end(), [](const Wall& w) { return w.present; });
   for (std::size_t i = 0; i < n && open; ++i) {  // only through a missing wall
-    const Vec3 x = f_[i].x + (step_start_ + duration - f_[i].t) * f_[i].v;
+    const Vec3 x = position_at(i, step_start_ + duration);
     if (!box_.contains(x)) report_bad_particle(i, x, f_[i].v, "left the box");
   }
   step_start_ += duration;

@@ -133,10 +133,12 @@ class HardSphereSolver final : public ParticleCollisions {
   void find_all_events();                          // at the start of a step
   void predict(std::int32_t i);                    // and queued
   void predict_entered(std::int32_t i, int face);  // after a crossing, and queued
-  Vec3 position_now(std::int32_t i) const { return f_[i].x + (now_ - f_[i].t) * f_[i].v; }
+  // Where particle i is at time t on its straight line.
+  Vec3 position_at(std::size_t i, double t) const { return f_[i].x + (t - f_[i].t) * f_[i].v; }
+  Vec3 position_now(std::int32_t i) const { return position_at(static_cast<std::size_t>(i), now_); }
   // Where particle i is at the start of the flow step: what the caller is handed, and what it
   // is compared with.
-  Vec3 caller_position(std::size_t i) const { return f_[i].x + (step_start_ - f_[i].t) * f_[i].v; }
+  Vec3 caller_position(std::size_t i) const { return position_at(i, step_start_); }
   void move_to_now(std::int32_t i) {
     f_[i].x = position_now(i);
     f_[i].t = now_;
