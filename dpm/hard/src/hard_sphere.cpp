@@ -585,12 +585,13 @@ void HardSphereSolver::start_step(double duration) {
   if (take_state()) predictions_valid_ = false;
   now_ = step_start_;
   bool kicked = false;
+  // Unless the step has no change and no force (forceless_), every prediction is made anew
+  // below, from every particle at the present: this pass moves them there.
   for (std::size_t i = 0; i < n && !forceless_; ++i) {
+    move_to_now(static_cast<std::int32_t>(i));
     const Vec3 F = p_.external_force[i];
     if (F.x == 0 && F.y == 0 && F.z == 0) continue;
-    if (!finite(F))
-      report_bad_particle(i, caller_position(i), f_[i].v, "has a non-finite external force");
-    move_to_now(static_cast<std::int32_t>(i));
+    if (!finite(F)) report_bad_particle(i, f_[i].x, f_[i].v, "has a non-finite external force");
     f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
     kicked = true;
   }
@@ -600,7 +601,7 @@ void HardSphereSolver::start_step(double duration) {
   // The pair sweep takes every particle at the present.
   const bool all = kicked || !predictions_valid_;
   if (all) {
-    for (std::size_t i = 0; i < n; ++i) move_to_now(static_cast<std::int32_t>(i));
+    for (std::size_t i = 0; i < n && forceless_; ++i) move_to_now(static_cast<std::int32_t>(i));
     find_all_events();
   }
   queue_.fill(n, now_, now_ + duration, [&](std::size_t i) {
@@ -629,17 +630,18 @@ void HardSphereSolver::finish_step(double duration) {
   now_ = step_start_;
   if (++steps_since_rebase_ >= kRebaseSteps) rebase();
   bool kicked = false;
-  for (std::size_t i = 0; i < n && !forceless_; ++i) {  // the same forces as at the start
-    const Vec3 F = p_.external_force[i];
-    if (F.x == 0 && F.y == 0 && F.z == 0) continue;
-    move_to_now(static_cast<std::int32_t>(i));
-    f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
-    p_.velocity[i] = f_[i].v;
-    kicked = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 F = forceless_ ? Vec3{} : p_.external_force[i];  // the same forces as at the start
+    if (F.x != 0 || F.y != 0 || F.z != 0) {
+      move_to_now(static_cast<std::int32_t>(i));
+      f_[i].v += (0.5 * duration * body_[i].inv_mass) * F;
+      p_.velocity[i] = f_[i].v;
+      kicked = true;
+    }
+    p_.position[i] = caller_position(i);
   }
   for (const std::int32_t i : step_touched_)
     p_.velocity[static_cast<std::size_t>(i)] = f_[static_cast<std::size_t>(i)].v;
-  for (std::size_t i = 0; i < n; ++i) p_.position[i] = caller_position(i);
   predictions_valid_ = !kicked;
   elapsed_ += duration;
   ++counters_.flow_steps;
