@@ -133,21 +133,31 @@ void MultigridCg::choose_coarsening(Level& fine) const {
     fine.coarsen[a] = fine.n[a] >= 2 && strength[a] >= 0.25 * strongest && strongest > 0;
 }
 
-void MultigridCg::prepare(const StencilMatrix& M) {
-  if (store_.empty()) store_.resize(1);
+// Level 0 holds the matrix itself: CG's operator and the finest smoother's.
+void MultigridCg::copy_finest(const StencilMatrix& M) {
   Level& f = store_[0];
-  f.resize(fine_cells_);
   const double* val = M.A.valuePtr();
   const long n = static_cast<long>(f.cells);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long c = 0; c < n; ++c) {
     f.diag[c] = val[M.slot[c][0]];
+    f.inv_diag[c] = 1 / f.diag[c];
     for (int a = 0; a < 3; ++a) {
       const int p = M.slot[c][neighbour_slot(a, 1)];
       f.off(a)[c] = p >= 0 ? -val[p] : 0.0;
     }
   }
-  levels_ = 1;  // store_ may grow below: `f` is not used after this point
+}
+
+void MultigridCg::update(const StencilMatrix& M) {
+  copy_finest(M);
+}
+
+void MultigridCg::prepare(const StencilMatrix& M) {
+  if (store_.empty()) store_.resize(1);
+  store_[0].resize(fine_cells_);
+  copy_finest(M);
+  levels_ = 1;  // store_ may grow below
   while (store_[levels_ - 1].cells > kCoarsest) {
     choose_coarsening(store_[levels_ - 1]);
     const auto& c = store_[levels_ - 1].coarsen;
@@ -157,7 +167,7 @@ void MultigridCg::prepare(const StencilMatrix& M) {
     ++levels_;
   }
   store_[levels_ - 1].coarsen = {0, 0, 0};
-  for (int l = 0; l < levels_; ++l) {
+  for (int l = 1; l < levels_; ++l) {
     Level& L = store_[l];
     const long cells = static_cast<long>(L.cells);
 #pragma omp parallel for schedule(static) if (cells > kParallelMin)

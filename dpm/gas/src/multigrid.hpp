@@ -26,6 +26,7 @@ class MultigridCg final : public PressureLinearSolver {
  public:
   explicit MultigridCg(Int3 cells) : fine_cells_(cells) {}
   void prepare(const StencilMatrix& M) override;
+  void update(const StencilMatrix& M) override;
   SolveStats solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                    int max_iterations) override;
   int levels() const { return levels_; }
@@ -51,6 +52,7 @@ class MultigridCg final : public PressureLinearSolver {
     }
     void resize(Int3 dims);  // keeps the storage when the size is unchanged
   };
+  void copy_finest(const StencilMatrix& M);
   void choose_coarsening(Level& fine) const;
   void build_coarse(Level& fine, Level& coarse);  // and fine.parent
   void vcycle(int l, SolveTeam& team);

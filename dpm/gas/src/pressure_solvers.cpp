@@ -16,6 +16,8 @@ class EigenCg final : public PressureLinearSolver {
     analysed_ = true;
     cg_.factorize(M.A);
   }
+  // Eigen's solver refers to M.A, whose values are rewritten in place: nothing to copy.
+  void update(const StencilMatrix&) override {}
   SolveStats solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                    int max_iterations) override {
     // Eigen stops on the relative 2-norm: sum |r| <= sqrt(N) ||r||_2 makes this bound enough.

@@ -375,7 +375,10 @@ StepReport GasSolver::step(const GasSources& sources) {
     const double scale = m.assemble_pressure();
     rep.timings.pressure_assembly += seconds_since(t0);
     t0 = Clock::now();
-    if (corrector == 1) m.pressure_solver->prepare(m.pressure);
+    if (corrector == 1)
+      m.pressure_solver->prepare(m.pressure);
+    else
+      m.pressure_solver->update(m.pressure);
     rep.pressure_iterations.push_back(m.solve_pressure(corrector, scale));
     rep.timings.pressure_solve += seconds_since(t0);
     t0 = Clock::now();

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gas_cases.hpp"
+#include "spout_case.hpp"
 
 using namespace sfb::dpm;
 
@@ -67,4 +68,48 @@ TEST(MassBalance, IncompressibleClosesPerStep) {
   EXPECT_LT(b.worst_step, 1e-11);
   EXPECT_LT(b.total, 1e-11);
   EXPECT_GT(b.mass_change, 1e-3);  // through the changing porosity
+}
+
+// Each cell's continuity (3.1) with the stored fluxes holds to the solver's tolerance: the sum
+// over cells of |(eps rho)^{n+1} - (eps rho)^n) V / dt + sum of the fluxes out| is at most
+// pressure_tolerance times the throughflow, twice that to allow for the global-balance shift
+// (which moves the residuals by at most their sum). A compressible spout with the default
+// tolerance and two correctors: the second corrector's matrix differs from the first's (the
+// densities changed), so a solver that iterated on the first one's would miss this by ~100x.
+TEST(MassBalance, EveryCellClosesToTheSolverTolerance) {
+  for (auto kind : {PressureSolverKind::cg_multigrid, PressureSolverKind::cg_incomplete_cholesky}) {
+    const StaggeredGrid grid({30, 1, 60}, {0.005, 0.015, 0.005});
+    GasBoundaries bc = test::spout_bed(40, 1.5, 0.015, true);
+    bc.inflow.back().ramp = Ramp{1.5, 0.0, 0.003};
+    GasSolverOptions opt;
+    opt.pressure_solver = kind;
+    GasSolver gas(grid, bc, test::air(true), opt);
+    const GasSources src = GasSources::empty(grid);
+    const double V = grid.cell_volume(), dt = opt.time_step;
+    const Int3 n = grid.counts();
+    double worst = 0;
+    for (int step = 0; step < 40; ++step) {
+      const GasState before = gas.state();
+      const StepReport r = gas.step(src);
+      const GasState& s = gas.state();
+      double sum = 0;
+      for (int k = 0; k < n[2]; ++k)
+        for (int i = 0; i < n[0]; ++i) {
+          const std::size_t c = grid.cell(i, 0, k);
+          double res =
+              (s.porosity[c] * s.density[c] - before.porosity[c] * before.density[c]) * V / dt;
+          for (int a = 0; a < 3; ++a) {
+            const Int3 lo{i, 0, k};
+            res +=
+                s.mass_flux[a][grid.face(a, shifted(lo, a, 1))] - s.mass_flux[a][grid.face(a, lo)];
+          }
+          sum += std::abs(res);
+        }
+      const double through = (r.mass_in + r.mass_out) / dt;
+      worst = std::max(worst, sum / (opt.pressure_tolerance * through));
+    }
+    std::printf("%s: worst step's sum |cell residual| = %.2f x tolerance\n",
+                pressure_solver_name(kind), worst);
+    EXPECT_LT(worst, 2.0) << pressure_solver_name(kind);
+  }
 }
