@@ -5,7 +5,8 @@
 //   3d:       21 x 14 x 100 cells (0.3 x 0.2 x 1.0 m; 14.3 x 14.3 x 10 mm), spout one cell
 //             wide and two deep (14.3 x 28.6 mm) at 65 m s-1, background 1.5 m s-1 (assumed
 //             geometry: the thesis's 3-D figures are missing).
-// Arguments: pressure solver (0 multigrid-CG, 1 Eigen IC-CG, 2 Eigen Jacobi-CG), PISO
+// Arguments: pressure solver (0 multigrid-CG, 1 Eigen IC-CG, 2 Eigen Jacobi-CG, 3 band
+// Cholesky-CG, 4 automatic), PISO
 // correctors, OpenMP threads. Counters: pressure and momentum iterations per step and the
 // share of each part of the step. Plus the accuracy-vs-cost rows of docs/accuracy-vs-cost.md
 // (plane Poiseuille flow at 8, 16, 32 cells across).
@@ -103,6 +104,13 @@ void BM_GasStep3D(benchmark::State& state) {
   run(state, StaggeredGrid({21, 14, 100}, {0.3 / 21, 0.2 / 14, 0.01}), false);
 }
 
+// Where the band Cholesky stops paying: the pseudo-2D spout of BM_GasStepPseudo2D, but
+// range(3) cells of 5 mm wide (the band's half width), two correctors.
+void BM_GasStepWidth(benchmark::State& state) {
+  const int nx = static_cast<int>(state.range(3));
+  run(state, StaggeredGrid({nx, 1, 200}, {0.005, 0.015, 0.005}), true);
+}
+
 // What the solver tolerances cost in accuracy, per step (the spouting start-up amplifies any
 // perturbation, so runs cannot be compared after many steps): from the pseudo-2D spout after
 // 300 tight steps, one step with pressure_tolerance 10^-a, corrector_reduction 10^-b and
@@ -196,6 +204,11 @@ BENCHMARK(BM_GasStepPseudo2D)
     ->ArgsProduct({{0, 1, 2}, {1, 2}, {1}})
     ->Args({0, 2, 2})
     ->Args({0, 1, 2})
+    ->Args({3, 2, 1})
+    ->Args({3, 2, 2})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GasStepWidth)
+    ->ArgsProduct({{0, 3}, {2}, {2}, {16, 24, 30, 40, 48, 64}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasStep3D)->ArgsProduct({{0, 1}, {1, 2}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasToleranceEffect)

@@ -10,6 +10,8 @@ add_library(sfb_dpm_gas
   src/pressure.cpp
   src/pressure_solvers.cpp
   src/multigrid.cpp
+  src/band_cholesky.cpp
+  src/band_factor.cpp
   src/solver.cpp
   src/probes.cpp
   src/field_output.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "band_cholesky.hpp"
 #include "multigrid.hpp"
 
 namespace sfb::dpm::detail {
@@ -39,8 +40,20 @@ class EigenCg final : public PressureLinearSolver {
 
 }  // namespace
 
+// The band factor costs N w^2 / 2 multiply-adds per step against the multigrid's iterations:
+// on the pseudo-2D spout (200 cells tall, two threads) the two cost the same at a width of
+// w = 40 cells, the band 30 % less at 30 and 2x more at 64 (bench_gas BM_GasStepWidth).
+constexpr long kBandMaxWidth = 36;
+
+PressureSolverKind resolve_pressure_solver(PressureSolverKind kind, Int3 cells) {
+  if (kind != PressureSolverKind::automatic) return kind;
+  return static_cast<long>(cells[0]) * cells[1] <= kBandMaxWidth
+             ? PressureSolverKind::cg_band_cholesky
+             : PressureSolverKind::cg_multigrid;
+}
+
 std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolverKind kind, Int3 cells) {
-  switch (kind) {
+  switch (resolve_pressure_solver(kind, cells)) {
     case PressureSolverKind::cg_multigrid:
       return std::make_unique<MultigridCg>(cells);
     case PressureSolverKind::cg_incomplete_cholesky:
@@ -48,6 +61,10 @@ std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolverKind ki
           EigenCg<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>>();
     case PressureSolverKind::cg_jacobi:
       return std::make_unique<EigenCg<Eigen::DiagonalPreconditioner<double>>>();
+    case PressureSolverKind::cg_band_cholesky:
+      return std::make_unique<BandCholeskyCg>(cells);
+    case PressureSolverKind::automatic:
+      break;  // resolved above
   }
   return nullptr;
 }

@@ -1,9 +1,10 @@
 #pragma once
 // The linear solvers of the pressure-correction equation (symmetric positive definite):
-// conjugate gradient preconditioned by our multigrid (multigrid.hpp), or Eigen's conjugate
-// gradient with an incomplete-Cholesky or a diagonal preconditioner (for comparison). The
-// preconditioner is computed once per flow step and reused by every corrector of the step
-// (the matrix changes only through the density between correctors). Internal to sfb_dpm_gas.
+// conjugate gradient preconditioned by our multigrid (multigrid.hpp) or by the exact band
+// Cholesky factor (band_cholesky.hpp, for narrow grids), or Eigen's conjugate gradient with
+// an incomplete-Cholesky or a diagonal preconditioner (for comparison). The preconditioner is
+// computed once per flow step and reused by every corrector of the step (the matrix changes
+// only through the density between correctors). Internal to sfb_dpm_gas.
 #include <Eigen/IterativeLinearSolvers>
 
 #include <memory>
@@ -32,6 +33,8 @@ class PressureLinearSolver {
                            int max_iterations) = 0;
 };
 
+// `automatic` made concrete for a grid of `cells`; other kinds as they are.
+PressureSolverKind resolve_pressure_solver(PressureSolverKind kind, Int3 cells);
 std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolverKind kind, Int3 cells);
 
 }  // namespace sfb::dpm::detail

@@ -72,8 +72,11 @@ PressureSolverKind parse_pressure_solver(const std::string& name) {
   if (name == "cg_multigrid") return PressureSolverKind::cg_multigrid;
   if (name == "cg_incomplete_cholesky") return PressureSolverKind::cg_incomplete_cholesky;
   if (name == "cg_jacobi") return PressureSolverKind::cg_jacobi;
-  throw InputError("", "gas pressure solver '" + name + "'",
-                   "one of cg_multigrid, cg_incomplete_cholesky, cg_jacobi");
+  if (name == "cg_band_cholesky") return PressureSolverKind::cg_band_cholesky;
+  if (name == "automatic") return PressureSolverKind::automatic;
+  throw InputError(
+      "", "gas pressure solver '" + name + "'",
+      "one of automatic, cg_multigrid, cg_incomplete_cholesky, cg_jacobi, cg_band_cholesky");
 }
 
 const char* pressure_solver_name(PressureSolverKind k) {
@@ -84,6 +87,10 @@ const char* pressure_solver_name(PressureSolverKind k) {
       return "cg_incomplete_cholesky";
     case PressureSolverKind::cg_jacobi:
       return "cg_jacobi";
+    case PressureSolverKind::cg_band_cholesky:
+      return "cg_band_cholesky";
+    case PressureSolverKind::automatic:
+      return "automatic";
   }
   return "?";
 }

@@ -7,10 +7,11 @@ sfb_gtest(test_gas_hard_cases SOURCES test_hard_cases.cpp LIBS sfb::dpm_gas sfb_
           LABEL verification)
 sfb_gtest(test_gas_units SOURCES test_gas_units.cpp LIBS sfb::dpm_gas)
 # The linear-solver kernels, through the library's internal headers.
-sfb_gtest(test_gas_kernels SOURCES test_gauss_seidel.cpp LIBS sfb::dpm_gas Eigen3::Eigen)
+sfb_gtest(test_gas_kernels SOURCES test_gauss_seidel.cpp test_band_cholesky.cpp LIBS sfb::dpm_gas Eigen3::Eigen)
 target_include_directories(test_gas_kernels PRIVATE ${PROJECT_SOURCE_DIR}/dpm/gas/src)
 if(SFB_OPENMP)
   target_link_libraries(test_gas_units PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(test_gas_kernels PRIVATE OpenMP::OpenMP_CXX)
 endif()
 # The long tier: both spouts 1 s on the 5 mm grid (30 x 1 x 90 cells).
 add_test(NAME gas.Spout.OneSecondFineGrid COMMAND test_gas_spout --gtest_filter=Spout.*)

@@ -77,7 +77,8 @@ TEST(MassBalance, IncompressibleClosesPerStep) {
 // tolerance and two correctors: the second corrector's matrix differs from the first's (the
 // densities changed), so a solver that iterated on the first one's would miss this by ~100x.
 TEST(MassBalance, EveryCellClosesToTheSolverTolerance) {
-  for (auto kind : {PressureSolverKind::cg_multigrid, PressureSolverKind::cg_incomplete_cholesky}) {
+  for (auto kind : {PressureSolverKind::cg_multigrid, PressureSolverKind::cg_incomplete_cholesky,
+                    PressureSolverKind::cg_band_cholesky}) {
     const StaggeredGrid grid({30, 1, 60}, {0.005, 0.015, 0.005});
     GasBoundaries bc = test::spout_bed(40, 1.5, 0.015, true);
     bc.inflow.back().ramp = Ramp{1.5, 0.0, 0.003};

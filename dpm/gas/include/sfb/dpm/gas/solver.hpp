@@ -29,9 +29,11 @@
 namespace sfb::dpm {
 
 enum class PressureSolverKind {
-  cg_multigrid,            // CG + one V-cycle of our aggregation multigrid (default)
+  cg_multigrid,            // CG + one V-cycle of our aggregation multigrid
   cg_incomplete_cholesky,  // Eigen ConjugateGradient + IncompleteCholesky
   cg_jacobi,               // Eigen ConjugateGradient + diagonal preconditioner
+  cg_band_cholesky,        // CG + the step's exact band Cholesky factor (narrow grids)
+  automatic,               // cg_band_cholesky up to nx ny = 36 cells per z-plane, else cg_multigrid
 };
 PressureSolverKind parse_pressure_solver(const std::string& name);  // InputError if unknown
 const char* pressure_solver_name(PressureSolverKind k);
@@ -41,7 +43,7 @@ struct GasSolverOptions {
   Point3 gravity{0, 0, -9.81};
   ConvectionScheme convection = ConvectionScheme::van_leer;
   int correctors = 2;  // pressure corrections per step (1: an incremental projection)
-  PressureSolverKind pressure_solver = PressureSolverKind::cg_multigrid;
+  PressureSolverKind pressure_solver = PressureSolverKind::automatic;
   // The pressure correction is converged when the sum over cells of |mass residual| is below
   // this fraction of the mass throughflow (kg s-1 in + out; the gas mass per step if none).
   // The global balance (inflow = outflow + d(mass)/dt) closes to round-off whatever this is:

@@ -1,0 +1,180 @@
+#include "band_factor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace sfb::dpm::detail {
+
+void BandMatrix::resize(long cells, long half_width, long y_stride) {
+  n = cells;
+  w = half_width;
+  sy = y_stride;
+  diag.assign(cells, 0.0);
+  for (auto& c : coupling_store) c.assign(cells + w, 0.0);
+}
+
+namespace {
+
+// Right-looking band Cholesky in place, by panels of kPanel columns. Column j's slot holds
+// L(j + k, j) for k = 0 .. w and then zeros, so that an update may run on in whole groups of
+// kGroup entries; slots are cache-line aligned. A panel's columns are finished one by one
+// (pivot, scaling by 1 / L(j, j), and the update of the panel's later columns), then every
+// later column they reach loses their four contributions in one pass: one load and store of
+// the column's group for four products (the loop's overhead per product was the bottleneck
+// of the column-by-column update). The updates go group by group of rows, so each loop over
+// the target columns has the same length in every panel (a length that changed with the
+// target cost a mispredicted branch). A pivot that is not positive (a singular matrix: no
+// outlet and an incompressible gas) is replaced by the diagonal, which keeps L L^T positive
+// definite: still a preconditioner.
+constexpr long kGroup = 8;  // one AVX-512 vector, two AVX2 ones
+constexpr long kPanel = 4;  // divides kGroup: a padded size is whole panels
+using Group = double __attribute__((vector_size(kGroup * sizeof(double))));
+long padded(long n) {
+  return (n + kGroup - 1) / kGroup * kGroup;
+}
+
+inline __attribute__((always_inline)) Group load(const double* p) {
+  Group g;
+  std::memcpy(&g, p, sizeof g);
+  return g;
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void factor_columns(
+    const BandMatrix& a, long slot, double* L, double* inv_pivot) {
+  const long n = padded(a.n), w = a.w;
+  auto fill = [&](long j) {  // column j's entries of the matrix into its slot
+    double* c = L + j * slot;
+    std::fill(c, c + slot, 0.0);
+    if (j >= a.n) {  // padding: an identity row
+      c[0] = 1;
+      return;
+    }
+    c[0] = a.diag[j];
+    c[1] -= a.coupling(0)[j];
+    c[a.sy] -= a.coupling(1)[j];
+    c[w] -= a.coupling(2)[j];
+  };
+  auto finish = [&](long j) {  // all earlier columns' updates are in
+    double* c = L + j * slot;
+    const double own = j < a.n ? a.diag[j] : 1.0;
+    const double pivot = c[0] > 1e-12 * own ? c[0] : own;
+    const double inv = 1 / std::sqrt(pivot);
+    inv_pivot[j] = inv;
+    c[0] = pivot * inv;
+    for (long k = 1; k <= w; ++k) c[k] *= inv;
+  };
+  for (long j = 0; j < std::min(n, w); ++j) fill(j);
+  for (long j = 0; j < n; j += kPanel) {
+    for (long q = 0; q < kPanel; ++q)  // the columns this panel reaches first
+      if (j + w + q < n) fill(j + w + q);
+    for (long q = 0; q < kPanel; ++q) {
+      finish(j + q);
+      const double* c = L + (j + q) * slot;
+      for (long m = 0; m < w; m += kGroup)
+        for (long k = 1; k <= std::min(kPanel - 1 - q, w - m); ++k) {
+          double* t = L + (j + q + k) * slot + m;
+          *reinterpret_cast<Group*>(t) -= c[k] * load(c + k + m);
+        }
+    }
+    // Target column j + kPanel + k gets L(target + row, j + q) L(target, j + q) from each q.
+    const double* c0 = L + j * slot;
+    const double* c1 = c0 + slot;
+    const double* c2 = c1 + slot;
+    const double* c3 = c2 + slot;
+    for (long m = 0; m < w; m += kGroup) {
+      const long k_end = std::min(w - 1 - m, n - 1 - j - kPanel);  // rows left in the group
+      double* t = L + (j + kPanel) * slot + m;
+      for (long k = 0; k <= k_end; ++k, t += slot) {
+        const long o = kPanel + k;  // the target's offset in column j
+        Group acc = *reinterpret_cast<Group*>(t);
+        acc -= c0[o] * load(c0 + o + m);
+        acc -= c1[o - 1] * load(c1 + o - 1 + m);
+        acc -= c2[o - 2] * load(c2 + o - 2 + m);
+        acc -= c3[o - 3] * load(c3 + o - 3 + m);
+        *reinterpret_cast<Group*>(t) = acc;
+      }
+    }
+  }
+}
+
+// The solves go by blocks of kGroup columns: the block's own triangle first (short scalar
+// chains), then what it gives to or takes from the rows below it as kGroup-wide products, so
+// the long chain of dependence of a column-by-column solve is broken into independent work.
+// Blocks are whole: the factor is padded to a multiple of kGroup columns with identity rows.
+
+// L y = z: the block's y, then the rows below lose L(rows, block) y (a product of the
+// block's columns with y, accumulated in registers group by group).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void forward_blocks(
+    const double* L, long slot, const double* inv_pivot, long n, long w, double* z) {
+  const long below = (w + kGroup - 1) / kGroup;  // groups of rows a block reaches below it
+  for (long j0 = 0; j0 < n; j0 += kGroup) {
+    double y[kGroup];
+    for (long q = 0; q < kGroup; ++q) {
+      y[q] = z[j0 + q] * inv_pivot[j0 + q];
+      const double* c = L + (j0 + q) * slot;
+      for (long r = q + 1; r < kGroup; ++r) z[j0 + r] -= c[r - q] * y[q];
+    }
+    for (long q = 0; q < kGroup; ++q) z[j0 + q] = y[q];
+    for (long g = 0; g < below; ++g) {
+      double* row = z + j0 + kGroup * (g + 1);
+      Group acc = load(row);
+      for (long q = 0; q < kGroup; ++q)
+        acc -= y[q] * load(L + (j0 + q) * slot + kGroup * (g + 1) - q);
+      std::memcpy(row, &acc, sizeof acc);
+    }
+  }
+}
+
+// L^T z = y: each column of the block takes its dot product with the z below the block
+// (in kGroup fixed partial sums), then the block's own triangle, from its last row up.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void backward_blocks(
+    const double* L, long slot, const double* inv_pivot, long n, long w, double* z) {
+  const long below = (w + kGroup - 1) / kGroup;
+  for (long j0 = n - kGroup; j0 >= 0; j0 -= kGroup) {
+    double d[kGroup];
+    for (long q = 0; q < kGroup; ++q) {
+      Group acc = {};
+      for (long g = 0; g < below; ++g)
+        acc += load(L + (j0 + q) * slot + kGroup * (g + 1) - q) * load(z + j0 + kGroup * (g + 1));
+      d[q] = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    }
+    for (long q = kGroup - 1; q >= 0; --q) {
+      const double* c = L + (j0 + q) * slot;
+      double s = z[j0 + q] - d[q];
+      for (long r = q + 1; r < kGroup; ++r) s -= c[r - q] * z[j0 + r];
+      z[j0 + q] = s * inv_pivot[j0 + q];
+    }
+  }
+}
+
+}  // namespace
+
+void BandFactor::factor(const BandMatrix& a) {
+  n_ = a.n;
+  w_ = a.w;
+  // A slot: w + 1 entries, then zeros for the overrun of the whole groups and panels
+  // (entries up to w + kPanel - 1 + kGroup are read), in whole cache lines.
+  slot_ = padded(w_ + kPanel + kGroup);
+  const long columns = padded(n_);
+  storage_.resize(columns * slot_ + 8);
+  L_ = storage_.data();
+  while (reinterpret_cast<std::uintptr_t>(L_) % 64) ++L_;
+  inv_pivot_.resize(columns);
+  factor_columns(a, slot_, L_, inv_pivot_.data());
+}
+
+long BandFactor::vector_size(long n, long w) {
+  return padded(n) + padded(w) + kGroup;
+}
+
+void BandFactor::forward(double* z) const {
+  forward_blocks(L_, slot_, inv_pivot_.data(), padded(n_), w_, z);
+}
+
+void BandFactor::backward(double* z) const {
+  backward_blocks(L_, slot_, inv_pivot_.data(), padded(n_), w_, z);
+}
+
+}  // namespace sfb::dpm::detail
