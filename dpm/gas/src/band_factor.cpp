@@ -127,24 +127,45 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void forward_blocks
   }
 }
 
+// The sums of each of the eight vectors' entries, as one vector, each in the order
+// ((0 + 1) + (2 + 3)) + ((4 + 5) + (6 + 7)): three rounds of pairing by shuffles instead of
+// seven scalar additions per vector.
+inline __attribute__((always_inline)) Group horizontal_sums(const Group (&v)[kGroup]) {
+  using Index = long __attribute__((vector_size(kGroup * sizeof(long))));
+  auto pair = [](Group a, Group b, Index even, Index odd) {
+    return __builtin_shuffle(a, b, even) + __builtin_shuffle(a, b, odd);
+  };
+  const Index e1{0, 8, 2, 10, 4, 12, 6, 14}, o1{1, 9, 3, 11, 5, 13, 7, 15};
+  const Index e2{0, 1, 8, 9, 4, 5, 12, 13}, o2{2, 3, 10, 11, 6, 7, 14, 15};
+  const Index e3{0, 1, 2, 3, 8, 9, 10, 11}, o3{4, 5, 6, 7, 12, 13, 14, 15};
+  const Group p01 = pair(v[0], v[1], e1, o1), p23 = pair(v[2], v[3], e1, o1);
+  const Group p45 = pair(v[4], v[5], e1, o1), p67 = pair(v[6], v[7], e1, o1);
+  return pair(pair(p01, p23, e2, o2), pair(p45, p67, e2, o2), e3, o3);
+}
+
 // L^T z = y: each column of the block takes its dot product with the z below the block
-// (in kGroup fixed partial sums), then the block's own triangle, from its last row up.
+// (kGroup partial sums, added by horizontal_sums), then the block's own triangle, from its
+// last row up.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void backward_blocks(
     const double* L, long slot, const double* inv_pivot, long n, long w, double* z) {
   const long below = (w + kGroup - 1) / kGroup;
   for (long j0 = n - kGroup; j0 >= 0; j0 -= kGroup) {
-    double d[kGroup];
+    Group acc[kGroup];
     for (long q = 0; q < kGroup; ++q) {
-      Group acc = {};
+      acc[q] = Group{};
       for (long g = 0; g < below; ++g)
-        acc += load(L + (j0 + q) * slot + kGroup * (g + 1) - q) * load(z + j0 + kGroup * (g + 1));
-      d[q] = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+        acc[q] +=
+            load(L + (j0 + q) * slot + kGroup * (g + 1) - q) * load(z + j0 + kGroup * (g + 1));
     }
+    const Group d = horizontal_sums(acc);
+    // The triangle by columns: each z found is taken off the rows above it at once, so the
+    // chain of dependence is one product and one difference per row.
+    double s[kGroup];
+    for (long q = 0; q < kGroup; ++q) s[q] = z[j0 + q] - d[q];
     for (long q = kGroup - 1; q >= 0; --q) {
-      const double* c = L + (j0 + q) * slot;
-      double s = z[j0 + q] - d[q];
-      for (long r = q + 1; r < kGroup; ++r) s -= c[r - q] * z[j0 + r];
-      z[j0 + q] = s * inv_pivot[j0 + q];
+      const double zq = s[q] * inv_pivot[j0 + q];
+      z[j0 + q] = zq;
+      for (long p = 0; p < q; ++p) s[p] -= L[(j0 + p) * slot + (q - p)] * zq;
     }
   }
 }
