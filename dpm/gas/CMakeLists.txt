@@ -19,6 +19,9 @@ add_library(sfb_dpm_gas
 add_library(sfb::dpm_gas ALIAS sfb_dpm_gas)
 target_include_directories(sfb_dpm_gas PUBLIC include)
 target_link_libraries(sfb_dpm_gas PUBLIC sfb::core sfb::schema PRIVATE Eigen3::Eigen)
+# The band factor's kernels are cloned for AVX-512, AVX2 and plain x86-64: no fused
+# multiply-adds in some clones only, so every machine computes the same bits.
+target_compile_options(sfb_dpm_gas PRIVATE -fno-math-errno -ffp-contract=off)
 # Our own OpenMP loops decide where threads pay; Eigen must not start its own.
 target_compile_definitions(sfb_dpm_gas PRIVATE EIGEN_DONT_PARALLELIZE)
 if(SFB_OPENMP)

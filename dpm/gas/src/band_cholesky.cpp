@@ -52,6 +52,15 @@ BandCholeskyCg::BandCholeskyCg(Int3 cells)
   for (auto* v : {&sep_.x, &sep_.b, &sep_.r, &sep_.q, &sep_.p, &sep_.z}) v->setZero(ns);
 }
 
+// Two threads at most: one per block (more would only wait at the barriers).
+int BandCholeskyCg::team_size() {
+#ifdef _OPENMP
+  return std::min(2, omp_get_max_threads());
+#else
+  return 1;
+#endif
+}
+
 template <class F>
 void BandCholeskyCg::each_part(F&& f) {
   int t = 0, T = 1;
@@ -120,7 +129,10 @@ void BandCholeskyCg::factor_separator() {
   for (long s = 0; s < w_; ++s) {
     S(s, s) = sep_.diag[s];
     if (s + 1 < w_) S(s, s + 1) = S(s + 1, s) = -sep_.cx[s];
-    if (s + sy_ < w_) S(s, s + sy_) = S(s + sy_, s) = -sep_.cy[s];
+    if (s + sy_ < w_) {  // added: for nx = 1 the y neighbour is the x one
+      S(s, s + sy_) -= sep_.cy[s];
+      S(s + sy_, s) -= sep_.cy[s];
+    }
   }
   const Eigen::VectorXd own = S.diagonal();
   for (const Block& B : block_)
@@ -132,7 +144,7 @@ void BandCholeskyCg::factor_separator() {
 }
 
 void BandCholeskyCg::prepare(const StencilMatrix& M) {
-#pragma omp parallel if (n_ > kParallelMin)
+#pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   {
     each_part([&](int part) {
       copy_matrix(M, part);
@@ -145,7 +157,7 @@ void BandCholeskyCg::prepare(const StencilMatrix& M) {
 }
 
 void BandCholeskyCg::update(const StencilMatrix& M) {
-#pragma omp parallel if (n_ > kParallelMin)
+#pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   each_part([&](int part) { copy_matrix(M, part); });
 }
 
@@ -192,6 +204,9 @@ double BandCholeskyCg::apply(int part) {
 void BandCholeskyCg::forward(int block) {
   Block& B = block_[block];
   std::copy(B.r.begin(), B.r.end(), B.z());
+  // The padding past the cells must be zero; a non-finite value in an earlier solve would
+  // otherwise stay there (0 * inf) and spoil every later one.
+  std::fill(B.z() + B.a.n, B.z_store.data() + B.z_store.size(), 0.0);
   B.factor.forward(B.z());
 }
 
@@ -218,7 +233,7 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
   SolveStats result{max_iterations, false};
   enum Sum { kNorm, kRz, kPq };
   for (auto& p : parts_) p.fill(0.0);
-#pragma omp parallel if (n_ > kParallelMin)
+#pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   {
     auto total = [&](Sum kind) {
       barrier();

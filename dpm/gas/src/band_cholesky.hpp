@@ -60,6 +60,7 @@ class BandCholeskyCg final : public PressureLinearSolver {
   // S on thread 0 (threads past the second have none).
   template <class F>
   void each_part(F&& f);
+  static int team_size();
   double apply(int part);  // q = A p on the part, returning its share of p . q
   // The preconditioner's three stages (z = (L L^T)^-1 r), between which all threads wait.
   void forward(int block);

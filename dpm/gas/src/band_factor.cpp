@@ -5,6 +5,10 @@
 #include <cstdint>
 #include <cstring>
 
+// The kernels' 8-double vectors pass between always-inline helpers only, never across a
+// call, so GCC's note that their ABI differs with and without AVX-512 does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace sfb::dpm::detail {
 
 void BandMatrix::resize(long cells, long half_width, long y_stride) {
@@ -26,8 +30,9 @@ namespace {
 // of the column-by-column update). The updates go group by group of rows, so each loop over
 // the target columns has the same length in every panel (a length that changed with the
 // target cost a mispredicted branch). A pivot that is not positive (a singular matrix: no
-// outlet and an incompressible gas) is replaced by the diagonal, which keeps L L^T positive
-// definite: still a preconditioner.
+// outlet and an incompressible gas) or below 1e-12 of the diagonal is replaced by the
+// diagonal (or 1 where that is not positive), which keeps L L^T positive definite: still a
+// preconditioner.
 constexpr long kGroup = 8;  // one AVX-512 vector, two AVX2 ones
 constexpr long kPanel = 4;  // divides kGroup: a padded size is whole panels
 using Group = double __attribute__((vector_size(kGroup * sizeof(double))));
@@ -58,7 +63,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void factor_columns
   };
   auto finish = [&](long j) {  // all earlier columns' updates are in
     double* c = L + j * slot;
-    const double own = j < a.n ? a.diag[j] : 1.0;
+    const double own = j < a.n && a.diag[j] > 0 ? a.diag[j] : 1.0;  // (padding: 1)
     const double pivot = c[0] > 1e-12 * own ? c[0] : own;
     const double inv = 1 / std::sqrt(pivot);
     inv_pivot[j] = inv;
@@ -130,11 +135,12 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void forward_blocks
 // The sums of each of the eight vectors' entries, as one vector, each in the order
 // ((0 + 1) + (2 + 3)) + ((4 + 5) + (6 + 7)): three rounds of pairing by shuffles instead of
 // seven scalar additions per vector.
+using Index = long __attribute__((vector_size(kGroup * sizeof(long))));
+inline __attribute__((always_inline)) Group pair(Group a, Group b, Index even, Index odd) {
+  return __builtin_shuffle(a, b, even) + __builtin_shuffle(a, b, odd);
+}
+
 inline __attribute__((always_inline)) Group horizontal_sums(const Group (&v)[kGroup]) {
-  using Index = long __attribute__((vector_size(kGroup * sizeof(long))));
-  auto pair = [](Group a, Group b, Index even, Index odd) {
-    return __builtin_shuffle(a, b, even) + __builtin_shuffle(a, b, odd);
-  };
   const Index e1{0, 8, 2, 10, 4, 12, 6, 14}, o1{1, 9, 3, 11, 5, 13, 7, 15};
   const Index e2{0, 1, 8, 9, 4, 5, 12, 13}, o2{2, 3, 10, 11, 6, 7, 14, 15};
   const Index e3{0, 1, 2, 3, 8, 9, 10, 11}, o3{4, 5, 6, 7, 12, 13, 14, 15};
@@ -175,9 +181,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void backward_block
 void BandFactor::factor(const BandMatrix& a) {
   n_ = a.n;
   w_ = a.w;
-  // A slot: w + 1 entries, then zeros for the overrun of the whole groups and panels
-  // (entries up to w + kPanel - 1 + kGroup are read), in whole cache lines.
-  slot_ = padded(w_ + kPanel + kGroup);
+  // A slot: w + 1 entries, then zeros for the overrun of whole groups and panels, in whole
+  // cache lines. The panel update reads entries up to w + kPanel - 1 + kGroup - 1, the
+  // solves up to padded(w) + kGroup - 1.
+  slot_ = padded(std::max(w_ + kPanel + kGroup, padded(w_) + kGroup));
+  static_assert(kPanel == 4 && kGroup % kPanel == 0);  // the panel update is written for 4
   const long columns = padded(n_);
   storage_.resize(columns * slot_ + 8);
   L_ = storage_.data();

@@ -41,8 +41,9 @@ class EigenCg final : public PressureLinearSolver {
 }  // namespace
 
 // The band factor costs N w^2 / 2 multiply-adds per step against the multigrid's iterations:
-// on the pseudo-2D spout (200 cells tall, two threads) the two cost the same at a width of
-// w = 40 cells, the band 30 % less at 30 and 2x more at 64 (bench_gas BM_GasStepWidth).
+// on the pseudo-2D spout (200 cells tall, two threads) the band's pressure solve costs 35 %
+// less at a width of w = 30 cells, 10 % less at 40, 9 % more at 48 and 58 % more at 64
+// (bench_gas BM_GasStepWidth, docs/accuracy-vs-cost.md "Eighth pass").
 constexpr long kBandMaxWidth = 36;
 
 PressureSolverKind resolve_pressure_solver(PressureSolverKind kind, Int3 cells) {

@@ -1,6 +1,7 @@
 // The band-Cholesky CG of the pressure correction (dpm/gas/src/band_cholesky.hpp) against a
 // direct sparse solve, on grids with and without the separator plane, one-cell-deep and 3-D,
-// with cell counts that are not whole groups of the factor's kernels: the step's own matrix
+// one cell wide (nx = 1) and one plane (nz = 1), with cell counts that are not whole groups
+// of the factor's kernels: the step's own matrix
 // in one iteration, a changed matrix (a later corrector) in a few, a singular matrix (no
 // outlet, incompressible gas), and the same bits on one thread and two.
 #include <gtest/gtest.h>
@@ -102,8 +103,9 @@ Solved solve_prepared(Int3 n, const StencilMatrix& M, const Eigen::VectorXd& b, 
 }  // namespace
 
 TEST(BandCholesky, SolvesTheStepsMatrixInOneIteration) {
-  for (const Int3 n : {Int3{30, 1, 200}, Int3{7, 1, 2}, Int3{5, 1, 3}, Int3{13, 1, 17},
-                       Int3{6, 3, 9}, Int3{4, 5, 4}}) {
+  for (const Int3 n :
+       {Int3{30, 1, 200}, Int3{7, 1, 2}, Int3{5, 1, 3}, Int3{13, 1, 17}, Int3{6, 3, 9},
+        Int3{4, 5, 4}, Int3{1, 4, 9}, Int3{9, 1, 1}, Int3{6, 6, 120}}) {
     SCOPED_TRACE(testing::Message() << n[0] << " x " << n[1] << " x " << n[2]);
     const StencilMatrix M = random_matrix(n, 0.01, 1);
     const long cells = M.A.rows();
@@ -149,22 +151,26 @@ TEST(BandCholesky, ThinCellsConverge) {
 
 #ifdef _OPENMP
 TEST(BandCholesky, SameBitsOnOneThreadAndTwo) {
-  const Int3 n{30, 1, 200};  // above the threads' threshold
-  const StencilMatrix first = random_matrix(n, 0.01, 10);
-  StencilMatrix later = first;
-  perturb(later, 12);
-  const Eigen::VectorXd b = random_rhs(first.A.rows(), 11, false);
-  Eigen::VectorXd x[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    omp_set_num_threads(threads);
-    BandCholeskyCg cg(n);
-    cg.prepare(first);
-    cg.update(later);
-    x[threads - 1] = Eigen::VectorXd::Zero(b.size());
-    const SolveStats st = cg.solve(b, x[threads - 1], 1e-13 * b.lpNorm<1>(), 200);
-    EXPECT_GT(st.iterations, 1);
+  // Grids above the threads' threshold, one cell deep and 3-D; a later corrector's matrix.
+  const int before = omp_get_max_threads();
+  for (const Int3 n : {Int3{30, 1, 200}, Int3{6, 6, 120}}) {
+    SCOPED_TRACE(testing::Message() << n[0] << " x " << n[1] << " x " << n[2]);
+    const StencilMatrix first = random_matrix(n, 0.01, 10);
+    StencilMatrix later = first;
+    perturb(later, 12);
+    const Eigen::VectorXd b = random_rhs(first.A.rows(), 11, false);
+    Eigen::VectorXd x[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      omp_set_num_threads(threads);
+      BandCholeskyCg cg(n);
+      cg.prepare(first);
+      cg.update(later);
+      const Solved s = solve(cg, later, b, 1e-13);
+      EXPECT_GT(s.stats.iterations, 1);
+      x[threads - 1] = s.x;
+    }
+    for (Eigen::Index c = 0; c < b.size(); ++c) ASSERT_EQ(x[0][c], x[1][c]) << "cell " << c;
   }
-  omp_set_num_threads(2);
-  for (Eigen::Index c = 0; c < b.size(); ++c) ASSERT_EQ(x[0][c], x[1][c]) << "cell " << c;
+  omp_set_num_threads(before);
 }
 #endif

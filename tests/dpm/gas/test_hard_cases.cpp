@@ -5,11 +5,12 @@
 // of beta U_s dz / eps_f^2 for the prescribed face fields) it must match within 0.5 %.
 // A solver that cannot converge must stop with a RuntimeError naming where (exit status 1).
 // Every case runs with both pressure solvers of the structured grid: the multigrid-CG and the
-// band-Cholesky CG (the default on these narrow grids).
+// band-Cholesky CG.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "common/cli.hpp"
 #include "gas_cases.hpp"
@@ -207,13 +208,13 @@ TEST(HardCases, CellsTwentyTimesTallerThanWide) {
 
 namespace {
 
-// The multigrid: the band Cholesky meets the first corrector in one iteration.
-GasSolver failing_solver(bool pressure) {
+GasSolver failing_solver(bool pressure,
+                         PressureSolverKind solver = PressureSolverKind::cg_multigrid) {
   const StaggeredGrid grid({8, 1, 16}, {0.01, 0.015, 0.01});
   GasBoundaries bc;
   bc.inflow.push_back(test::whole_bottom(grid, 1.5));
   GasSolverOptions opt;
-  opt.pressure_solver = PressureSolverKind::cg_multigrid;
+  opt.pressure_solver = solver;
   if (pressure) {
     opt.pressure_max_iterations = 1;
   } else {  // one Gauss-Seidel sweep alone can meet 1e-7 here, not 1e-15
@@ -226,17 +227,25 @@ GasSolver failing_solver(bool pressure) {
 }  // namespace
 
 TEST(HardCases, PressureNonConvergenceReportsWhere) {
-  GasSolver gas = failing_solver(true);
-  const GasSources src = GasSources::empty(gas.grid());
-  try {
-    gas.step(src);
-    FAIL() << "no error";
-  } catch (const sfb::RuntimeError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("pressure correction 1 did not converge in step 1"), std::string::npos) << m;
-    EXPECT_NE(m.find("after 1 iterations"), std::string::npos) << m;
-    EXPECT_NE(m.find("in cell ("), std::string::npos) << m;
-    EXPECT_NE(m.find(" m, z = "), std::string::npos) << m;
+  // One iteration allowed: the multigrid misses the first corrector; the band Cholesky meets
+  // the first exactly in one and misses the second (its matrix is no longer the factor's).
+  for (const auto& [solver, corrector] : {std::pair{PressureSolverKind::cg_multigrid, 1},
+                                          std::pair{PressureSolverKind::cg_band_cholesky, 2}}) {
+    SCOPED_TRACE(pressure_solver_name(solver));
+    GasSolver gas = failing_solver(true, solver);
+    const GasSources src = GasSources::empty(gas.grid());
+    try {
+      gas.step(src);
+      FAIL() << "no error";
+    } catch (const sfb::RuntimeError& e) {
+      const std::string m = e.what();
+      const std::string what =
+          "pressure correction " + std::to_string(corrector) + " did not converge in step 1";
+      EXPECT_NE(m.find(what), std::string::npos) << m;
+      EXPECT_NE(m.find("after 1 iterations"), std::string::npos) << m;
+      EXPECT_NE(m.find("in cell ("), std::string::npos) << m;
+      EXPECT_NE(m.find(" m, z = "), std::string::npos) << m;
+    }
   }
 }
 
