@@ -226,6 +226,14 @@ void BandCholeskyCg::backward(int block) {
   B.factor.backward(B.z());
 }
 
+BandCholeskyCg::Vectors BandCholeskyCg::vectors(int part) {
+  if (part == 2)
+    return {sep_.cells.data(), sep_.x.data(), sep_.b.data(), sep_.r.data(),
+            sep_.q.data(),     sep_.p.data(), sep_.z.data(), static_cast<long>(sep_.cells.size())};
+  Block& B = block_[part];
+  return {B.cells.data(), B.x.data(), B.b.data(), B.r.data(), B.q.data(), B.p(), B.z(), B.a.n};
+}
+
 // Preconditioned CG until sum |b - A x| <= tolerance, every thread on its parts (each_part)
 // and computing the same scalars from the parts' sums, so all leave the loop together.
 SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, double tolerance,
@@ -253,45 +261,29 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
         if (part < 2) backward(part);
       });
     };
-    // r z over a part, with p = z + beta p when `beta` is given
     auto rz_part = [&](int part) {
-      const double* r = part == 2 ? sep_.r.data() : block_[part].r.data();
-      const double* z = part == 2 ? sep_.z.data() : block_[part].z();
-      const long np = part == 2 ? w_ : block_[part].a.n;
+      const Vectors v = vectors(part);
       double s = 0;
-      for (long j = 0; j < np; ++j) s += r[j] * z[j];
+      for (long j = 0; j < v.n; ++j) s += v.r[j] * v.z[j];
       parts_[kRz][part] = s;
     };
-    auto for_vectors = [&](int part, auto&& f) {  // f(x, b, r, q, p, z, size)
-      if (part == 2)
-        f(sep_.x.data(), sep_.b.data(), sep_.r.data(), sep_.q.data(), sep_.p.data(), sep_.z.data(),
-          w_);
-      else {
-        Block& B = block_[part];
-        f(B.x.data(), B.b.data(), B.r.data(), B.q.data(), B.p(), B.z(), B.a.n);
-      }
-    };
-    const std::vector<long>* cells[3] = {&block_[0].cells, &block_[1].cells, &sep_.cells};
     each_part([&](int part) {
-      for_vectors(part, [&](double* x, double* b, double*, double*, double* p, double*, long np) {
-        for (long j = 0; j < np; ++j) {
-          const long g = (*cells[part])[j];
-          b[j] = bv[g];
-          x[j] = p[j] = xv[g];
-        }
-      });
+      const Vectors v = vectors(part);
+      for (long j = 0; j < v.n; ++j) {
+        v.b[j] = bv[v.cells[j]];
+        v.x[j] = v.p[j] = xv[v.cells[j]];
+      }
     });
     barrier();
     each_part([&](int part) {
       apply(part);
-      for_vectors(part, [&](double*, double* b, double* r, double* q, double*, double*, long np) {
-        double s = 0;
-        for (long j = 0; j < np; ++j) {
-          r[j] = b[j] - q[j];
-          s += std::abs(r[j]);
-        }
-        parts_[kNorm][part] = s;
-      });
+      const Vectors v = vectors(part);
+      double s = 0;
+      for (long j = 0; j < v.n; ++j) {
+        v.r[j] = v.b[j] - v.q[j];
+        s += std::abs(v.r[j]);
+      }
+      parts_[kNorm][part] = s;
     });
     SolveStats mine{max_iterations, false};
     if (total(kNorm) <= tolerance) {
@@ -299,9 +291,8 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
     } else {
       precondition();
       each_part([&](int part) {
-        for_vectors(part, [&](double*, double*, double*, double*, double* p, double* z, long np) {
-          std::copy(z, z + np, p);
-        });
+        const Vectors v = vectors(part);
+        std::copy(v.z, v.z + v.n, v.p);
         rz_part(part);
       });
       double rz = total(kRz);
@@ -314,16 +305,14 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
         }
         const double alpha = rz / pq;
         each_part([&](int part) {
-          for_vectors(part,
-                      [&](double* x, double*, double* r, double* q, double* p, double*, long np) {
-                        double s = 0;
-                        for (long j = 0; j < np; ++j) {
-                          x[j] += alpha * p[j];
-                          r[j] -= alpha * q[j];
-                          s += std::abs(r[j]);
-                        }
-                        parts_[kNorm][part] = s;
-                      });
+          const Vectors v = vectors(part);
+          double s = 0;
+          for (long j = 0; j < v.n; ++j) {
+            v.x[j] += alpha * v.p[j];
+            v.r[j] -= alpha * v.q[j];
+            s += std::abs(v.r[j]);
+          }
+          parts_[kNorm][part] = s;
         });
         if (total(kNorm) <= tolerance) {
           mine = {it, true};
@@ -333,18 +322,16 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
         each_part(rz_part);
         const double rz_new = total(kRz), beta = rz_new / rz;
         each_part([&](int part) {
-          for_vectors(part, [&](double*, double*, double*, double*, double* p, double* z, long np) {
-            for (long j = 0; j < np; ++j) p[j] = z[j] + beta * p[j];
-          });
+          const Vectors v = vectors(part);
+          for (long j = 0; j < v.n; ++j) v.p[j] = v.z[j] + beta * v.p[j];
         });
         barrier();
         rz = rz_new;
       }
     }
     each_part([&](int part) {
-      for_vectors(part, [&](double* x, double*, double*, double*, double*, double*, long np) {
-        for (long j = 0; j < np; ++j) xv[(*cells[part])[j]] = x[j];
-      });
+      const Vectors v = vectors(part);
+      for (long j = 0; j < v.n; ++j) xv[v.cells[j]] = v.x[j];
     });
 #pragma omp master
     result = mine;

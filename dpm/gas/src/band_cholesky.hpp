@@ -53,6 +53,13 @@ class BandCholeskyCg final : public PressureLinearSolver {
     Eigen::VectorXd x, b, r, q, p, z;
   };
 
+  // CG's vectors of a part (0, 1: a block; 2: S) and the grid's index of each of its cells.
+  struct Vectors {
+    const long* cells;
+    double *x, *b, *r, *q, *p, *z;
+    long n;
+  };
+  Vectors vectors(int part);
   void copy_matrix(const StencilMatrix& M, int part);  // part 0, 1: a block; 2: S
   void factor(int block);                              // its factor and W
   void factor_separator();
