@@ -167,7 +167,7 @@ double BandCholeskyCg::apply(int part) {
   const long w = w_, sy = sy_;
   double dot = 0;
   if (part == 2) {
-    const long ns = w;
+    const long ns = static_cast<long>(sep_.cells.size());
     for (long s = 0; s < ns; ++s) {
       double v = sep_.diag[s] * sep_.p[s];
       if (s + 1 < ns) v -= sep_.cx[s] * sep_.p[s + 1];

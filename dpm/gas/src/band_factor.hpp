@@ -24,13 +24,11 @@ struct BandMatrix {
 class BandFactor {
  public:
   void factor(const BandMatrix& a);  // N w^2 / 2 multiply-adds
-  // z = L^-1 z and z = L^-T z. z holds vector_size() entries, those past n zero (they stay
+  // z = L^-1 z and z = L^-T z. z holds vector_size(n, w) entries, those past n zero (they stay
   // zero).
   void forward(double* z) const;
   void backward(double* z) const;
-  long vector_size() const { return vector_size(n_, w_); }
   static long vector_size(long n, long w);
-  long size() const { return n_; }
   // L(i, j) for j <= i < j + w + 1
   double at(long i, long j) const { return L_[j * slot_ + (i - j)]; }
 

@@ -40,18 +40,23 @@ class EigenCg final : public PressureLinearSolver {
 
 }  // namespace
 
+namespace {
+
 // The band factor costs N w^2 / 2 multiply-adds per step against the multigrid's iterations:
 // on the pseudo-2D spout (200 cells tall, two threads) the band's pressure solve costs 35 %
 // less at a width of w = 30 cells, 10 % less at 40, 9 % more at 48 and 58 % more at 64
 // (bench_gas BM_GasStepWidth, docs/accuracy-vs-cost.md "Eighth pass").
 constexpr long kBandMaxWidth = 36;
 
+// `automatic` made concrete for a grid of `cells`; other kinds as they are.
 PressureSolverKind resolve_pressure_solver(PressureSolverKind kind, Int3 cells) {
   if (kind != PressureSolverKind::automatic) return kind;
   return static_cast<long>(cells[0]) * cells[1] <= kBandMaxWidth
              ? PressureSolverKind::cg_band_cholesky
              : PressureSolverKind::cg_multigrid;
 }
+
+}  // namespace
 
 std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolverKind kind, Int3 cells) {
   switch (resolve_pressure_solver(kind, cells)) {

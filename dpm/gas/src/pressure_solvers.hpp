@@ -33,8 +33,6 @@ class PressureLinearSolver {
                            int max_iterations) = 0;
 };
 
-// `automatic` made concrete for a grid of `cells`; other kinds as they are.
-PressureSolverKind resolve_pressure_solver(PressureSolverKind kind, Int3 cells);
 std::unique_ptr<PressureLinearSolver> make_pressure_solver(PressureSolverKind kind, Int3 cells);
 
 }  // namespace sfb::dpm::detail
