@@ -7,10 +7,7 @@ namespace sfb::dpm::detail {
 
 namespace {
 
-// A row in stencil form: the coefficients in the matrix's column order (-z, -y, -x, diagonal,
-// +x, +y, +z; zero where there is no entry), then 1 / diagonal. One 64-byte record per row,
-// read as one stream; the neighbours' fixed offsets replace the sparse column indices.
-constexpr int kRecord = 8;
+constexpr int kRecord = StencilRows::kRecord;
 
 struct Rows {
   const double* c;  // kRecord per row
@@ -142,39 +139,98 @@ GaussSeidelResult solve(const Rows& m, const double* b, double* x, double* delta
 
 }  // namespace
 
-GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
-                                         double* x, double tolerance, int max_sweeps, double slow) {
-  const long n = static_cast<long>(M.A.rows());
-  const long s1 = dims[0], s2 = static_cast<long>(dims[0]) * dims[1];
+namespace {
+constexpr int kColumnOrder[7] = {5, 3, 1, 0, 2, 4, 6};  // record position -> slot
+}
+
+void StencilRows::resize(long rows, Int3 dims) {
+  n = rows;
+  s1 = dims[0];
+  s2 = static_cast<long>(dims[0]) * dims[1];
+  y = dims[1] > 1;
+  c.assign(static_cast<std::size_t>(kRecord * n), 0.0);
+}
+
+void StencilRows::to_matrix(StencilMatrix& M) const {
+  double* val = M.A.valuePtr();
+  for (long r = 0; r < n; ++r) {
+    const auto& sl = M.slot[static_cast<std::size_t>(r)];
+    for (int k = 0; k < 7; ++k)
+      if (sl[kColumnOrder[k]] >= 0) val[sl[kColumnOrder[k]]] = c[kRecord * r + k];
+  }
+}
+
+void StencilRows::build(const StencilMatrix& M, Int3 dims) {
+  resize(static_cast<long>(M.A.rows()), dims);
   const double* val = M.A.valuePtr();
-  // The rows as records; x and the updates with a plane of zeros on either side (so no bounds
-  // tests).
-  thread_local std::vector<double> rows, padded, padded_delta;
-  rows.resize(static_cast<std::size_t>(kRecord * n));
+  for (long r = 0; r < n; ++r) {
+    double* row = c.data() + kRecord * r;
+    const auto& sl = M.slot[static_cast<std::size_t>(r)];
+    for (int k = 0; k < 7; ++k) {
+      const int p = sl[kColumnOrder[k]];
+      row[k] = p >= 0 ? val[p] : 0.0;
+    }
+    row[7] = 1 / row[3];
+  }
+}
+
+GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
+                                         double tolerance, int max_sweeps, double slow) {
+  const long n = rows.n, s2 = rows.s2;
+  // x and the updates with a plane of zeros on either side (so no bounds tests).
+  thread_local std::vector<double> padded, padded_delta;
   for (auto* v : {&padded, &padded_delta}) {
     v->resize(static_cast<std::size_t>(n + 2 * s2));
     std::fill(v->begin(), v->begin() + s2, 0.0);
     std::fill(v->end() - s2, v->end(), 0.0);
   }
-  static constexpr int kColumnOrder[7] = {5, 3, 1, 0, 2, 4, 6};  // record position -> slot
-  for (long r = 0; r < n; ++r) {
-    double* c = rows.data() + kRecord * r;
-    const auto& sl = M.slot[static_cast<std::size_t>(r)];
-    for (int k = 0; k < 7; ++k) {
-      const int p = sl[kColumnOrder[k]];
-      c[k] = p >= 0 ? val[p] : 0.0;
-    }
-    c[7] = 1 / c[3];
-  }
   double* xp = padded.data() + s2;
   std::copy(x, x + n, xp);
-  const Rows m{rows.data(), s1, s2};
+  const Rows m{rows.c.data(), rows.s1, s2};
   double* delta = padded_delta.data() + s2;
-  const GaussSeidelResult res = dims[1] > 1
+  const GaussSeidelResult res = rows.y
                                     ? solve<true>(m, b, xp, delta, n, tolerance, max_sweeps, slow)
                                     : solve<false>(m, b, xp, delta, n, tolerance, max_sweeps, slow);
   std::copy(xp, xp + n, x);
   return res;
+}
+
+GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
+                                         double* x, double tolerance, int max_sweeps, double slow) {
+  StencilRows rows;
+  rows.build(M, dims);
+  return symmetric_gauss_seidel(rows, b, x, tolerance, max_sweeps, slow);
+}
+
+namespace {
+
+template <bool Y>
+void column_order_residual(const StencilRows& rows, const double* b, const double* x, double* out,
+                           long begin, long end) {
+  const long s1 = rows.s1, s2 = rows.s2;
+  for (long r = begin; r < end; ++r) {
+    const double* c = rows.c.data() + kRecord * r;
+    double Ax = 0;
+    Ax += c[0] * x[r - s2];
+    if constexpr (Y) Ax += c[1] * x[r - s1];
+    Ax += c[2] * x[r - 1];
+    Ax += c[3] * x[r];
+    Ax += c[4] * x[r + 1];
+    if constexpr (Y) Ax += c[5] * x[r + s1];
+    Ax += c[6] * x[r + s2];
+    out[r] = b[r] - Ax;
+  }
+}
+
+}  // namespace
+
+// A missing entry's zero coefficient adds a zero: the same sum as the sparse product's.
+void residual_in_column_order(const StencilRows& rows, const double* b, const double* x,
+                              double* out, long begin, long end) {
+  if (rows.y)
+    column_order_residual<true>(rows, b, x, out, begin, end);
+  else
+    column_order_residual<false>(rows, b, x, out, begin, end);
 }
 
 }  // namespace sfb::dpm::detail

@@ -6,6 +6,8 @@
 // early when a sweep reduces the residual by less than `slow` (viscous-dominated cases with
 // large time steps), and the caller then finishes with a Krylov solver. Serial and in one
 // fixed order: the same result for any thread count. Internal to sfb_dpm_gas.
+#include <vector>
+
 #include "sfb/dpm/gas/grid.hpp"
 #include "stencil_matrix.hpp"
 
@@ -17,9 +19,34 @@ struct GaussSeidelResult {
   double relative_residual = 0;  // ||b - A x||_2 / ||b||_2 at the end
 };
 
-// M is the 7-point matrix of a structured grid of `dims` points (x fastest).
+// The rows of a 7-point matrix of a structured grid of `dims` points (x fastest) as records:
+// the coefficients in the matrix's column order (-z, -y, -x, diagonal, +x, +y, +z; zero where
+// there is no entry), then 1 / diagonal. One 64-byte record per row, read as one stream; the
+// neighbours' fixed offsets replace the sparse column indices. The caller keeps them, so that
+// a later product with the same matrix reads them too.
+struct StencilRows {
+  static constexpr int kRecord = 8;
+  std::vector<double> c;              // kRecord per row
+  long n = 0, s1 = 0, s2 = 0;         // rows; strides along y and z
+  bool y = false;                     // any y couplings (dims[1] > 1)
+  void resize(long rows, Int3 dims);  // all coefficients zero
+  void build(const StencilMatrix& M, Int3 dims);
+  void to_matrix(StencilMatrix& M) const;  // the coefficients into M's pattern
+  // Record position of the diagonal (slot 0) or of the neighbour along `axis` on `side`.
+  static constexpr int position(int axis, int side) { return 3 + side * (axis + 1); }
+};
+
+GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
+                                         double tolerance, int max_sweeps, double slow = 0.5);
+// The same, with the rows built from M first.
 GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
                                          double* x, double tolerance, int max_sweeps,
                                          double slow = 0.5);
+
+// out_r = b_r - A_r x for rows begin <= r < end, each product A_r x summed in column order
+// from zero (the bits of the sparse matrix's row-major product). x is padded: x[-s2 .. -1]
+// and x[n .. n + s2) are read (times zero coefficients) and must be finite.
+void residual_in_column_order(const StencilRows& rows, const double* b, const double* x,
+                              double* out, long begin, long end);
 
 }  // namespace sfb::dpm::detail

@@ -14,11 +14,11 @@ namespace sfb::dpm {
 int GasSolver::Impl::solve_momentum(int a) {
   double* x = s.velocity[a].data();
   const int max_sweeps = std::min(kGaussSeidelSweeps, opt.momentum_max_iterations);
-  const detail::GaussSeidelResult gs =
-      detail::symmetric_gauss_seidel(momentum[a], grid.face_dims(a), momentum_rhs[a].data(), x,
-                                     opt.momentum_tolerance, max_sweeps);
+  const detail::GaussSeidelResult gs = detail::symmetric_gauss_seidel(
+      momentum_rows[a], momentum_rhs[a].data(), x, opt.momentum_tolerance, max_sweeps);
   if (gs.converged && std::isfinite(gs.relative_residual)) return gs.sweeps;
   MomentumKrylov& k = momentum_solver[a];
+  momentum_rows[a].to_matrix(momentum[a]);
   k.compute(momentum[a].A);
   k.setTolerance(opt.momentum_tolerance);
   k.setMaxIterations(opt.momentum_max_iterations);
@@ -47,33 +47,36 @@ int GasSolver::Impl::solve_momentum(int a) {
 // the sweep is stable for any ratio of neighbour to diagonal coefficients (a_P >= sum a_nb).
 // The residuals of all faces come from the old u (kept in sweep_residual), so the faces can be
 // shared between the threads in any way; each row's product sums its entries in column order
-// from zero (the bits of Eigen's row-major product).
+// from zero (the bits of Eigen's row-major product), from the step's records (momentum_rows).
 void GasSolver::Impl::momentum_sweep(int a) {
   const StaggeredGrid& g = grid;
   double* u = s.velocity[a].data();
-  const long nf = static_cast<long>(s.velocity[a].size());
-  Eigen::VectorXd& res = sweep_residual[a];
+  const detail::StencilRows& rows = momentum_rows[a];
+  const long nf = rows.n, pad = rows.s2;
+  std::vector<double>& res = sweep_residual[a];
+  std::vector<double>& padded = sweep_velocity[a];
   res.resize(nf);
-  const detail::SparseMatrix& M = momentum[a].A;
-  const double* val = M.valuePtr();
-  const int* outer = M.outerIndexPtr();
-  const int* inner = M.innerIndexPtr();
+  padded.resize(nf + 2 * pad);
+  std::fill(padded.begin(), padded.begin() + pad, 0.0);
+  std::fill(padded.end() - pad, padded.end(), 0.0);
+  double* old_u = padded.data() + pad;
   const double* rhs = momentum_rhs[a].data();
+  constexpr int kRecord = detail::StencilRows::kRecord;
+  constexpr int kDiagonal = detail::StencilRows::position(0, 0);
   const bool parallel = nf > kParallelMin;
 #pragma omp parallel if (parallel)
   {
 #pragma omp for schedule(static)
-    for (long f = 0; f < nf; ++f) {
-      double Au = 0;
-      for (int p = outer[f]; p < outer[f + 1]; ++p) Au += val[p] * u[inner[p]];
-      res[f] = rhs[f] - Au;
-    }
+    for (long f = 0; f < nf; ++f) old_u[f] = u[f];
+#pragma omp for schedule(static)
+    for (long f0 = 0; f0 < nf; f0 += 256)
+      detail::residual_in_column_order(rows, rhs, old_u, res.data(), f0, std::min(nf, f0 + 256));
     const double A = g.face_area(a);
     const double* p = s.pressure.data();
     const double* pn = step_pressure.data();
     for_each_unknown_face(a, [&](long f, long lo, long hi) {
       const double dp = (hi < 0 ? 0.0 : p[hi] - pn[hi]) - (p[lo] - pn[lo]);
-      u[f] += (res[f] - eps_face[a][f] * A * dp) / val[momentum[a].slot[f][0]];
+      u[f] += (res[f] - eps_face[a][f] * A * dp) / rows.c[kRecord * f + kDiagonal];
     });
   }
 }

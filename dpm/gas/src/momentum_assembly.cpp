@@ -47,8 +47,7 @@ class MomentumAssembly {
     V_ = g_.cell_volume();
     Aa_ = g_.face_area(A);
     tvd_ = m.opt.convection != ConvectionScheme::upwind;
-    val_ = m.momentum[A].values();
-    slot_ = m.momentum[A].slot.data();
+    rec_ = m.momentum_rows[A].c.data();
     rhs_ = m.momentum_rhs[A].data();
     eps_ = m.s.porosity.data();
   }
@@ -90,7 +89,10 @@ class MomentumAssembly {
     for (long f = 0; f < nf; ++f) {
       if (is_unknown(kind[f])) continue;
       const double scale = erho[f] * V_ / dt_;
-      val_[slot_[f][0]] = scale;
+      double* c = rec_ + kRecord * f;
+      std::fill(c, c + kRecord, 0.0);
+      c[kDiagonal] = scale;
+      c[kRecord - 1] = 1 / scale;
       rhs_[f] = scale * u[f];
     }
   }
@@ -168,6 +170,7 @@ class MomentumAssembly {
     const double* u = u_[A] + r.f0;
     const double* p = m_.s.pressure.data();
     const double gA = m_.opt.gravity[A], p_out = m_.boundaries.outlet_pressure;
+    std::fill(rec_ + kRecord * (r.f0 + r.i0), rec_ + kRecord * (r.f0 + r.i1), 0.0);
     for (int i = r.i0; i < r.i1; ++i) {
       const long clo = r.clo0 + i;
       const double inertia = erho[i] * vol / dt_;
@@ -187,7 +190,8 @@ class MomentumAssembly {
     if (B == A && S > 0 && r.outlet) return;  // above the outlet plane: zero gradient
     constexpr double side = S;
     constexpr int ns = 1 + 2 * B + (S > 0 ? 1 : 0);  // detail::neighbour_slot(B, S)
-    const long step = fs_[A][B];                     // to the neighbouring face along B
+    constexpr int position = detail::StencilRows::position(B, S);
+    const long step = fs_[A][B];  // to the neighbouring face along B
     const double* u = u_[A];
     const double* F = F_[A];
     const ConvectionScheme scheme = m_.opt.convection;
@@ -223,7 +227,7 @@ class MomentumAssembly {
       const double inflow = std::max(-side * G, 0.0);
       if (inside) {
         const double anb = D + inflow;
-        val_[slot_[f][ns]] = -anb;
+        rec_[kRecord * f + position] = -anb;
         r.ap[i] += anb;
         r.nb[i] += anb;
         if (tvd_) {
@@ -261,7 +265,8 @@ class MomentumAssembly {
       const long f = r.f0 + i, clo = r.clo0 + i, chi = clo + r.dchi;
       double b = r.b[i];
       if (normal) b += (eps_[chi] * sigma[chi] - eps_[clo] * sigma[clo]) * Aa_;
-      val_[slot_[f][0]] = r.ap[i];
+      rec_[kRecord * f + kDiagonal] = r.ap[i];
+      rec_[kRecord * f + kRecord - 1] = 1 / r.ap[i];
       ac[i] = r.ap[i] - r.nb[i];
       rhs_[f] = b;
     }
@@ -277,8 +282,9 @@ class MomentumAssembly {
   std::array<const double*, 3> u_{}, F_{};
   double dt_ = 0, mu_ = 0, V_ = 0, Aa_ = 0;
   bool tvd_ = false;
-  double* val_ = nullptr;
-  const std::array<int, 7>* slot_ = nullptr;
+  static constexpr int kRecord = detail::StencilRows::kRecord;
+  static constexpr int kDiagonal = detail::StencilRows::position(0, 0);
+  double* rec_ = nullptr;  // the rows' records (momentum_rows[A])
   double* rhs_ = nullptr;
   const double* eps_ = nullptr;
 };

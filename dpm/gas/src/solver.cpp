@@ -152,6 +152,7 @@ void GasSolver::Impl::build_patterns() {
       if (N[b] < 0 || N[b] >= fd[b]) return -1;
       return static_cast<int>(g.face(a, N));
     });
+    momentum_rows[a].resize(static_cast<long>(g.faces(a)), fd);
     momentum_rhs[a] = Eigen::VectorXd::Zero(static_cast<long>(g.faces(a)));
     for (auto* v : {&eps_face[a], &rho_face[a], &erho_face_old[a], &coef[a]})
       v->assign(g.faces(a), 0.0);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 
+#include "gauss_seidel.hpp"
 #include "parallel.hpp"
 #include "pressure_solvers.hpp"
 #include "sfb/dpm/gas/solver.hpp"
@@ -53,9 +54,14 @@ struct GasSolver::Impl {
 
   // Per step work arrays, per axis and face.
   std::array<std::vector<double>, 3> eps_face, rho_face, erho_face_old, a_c, coef;
-  std::array<Eigen::VectorXd, 3> sweep_residual;
+  std::array<std::vector<double>, 3> sweep_residual;
+  // u^k of the corrector's momentum sweep with a plane of zeros on either side.
+  std::array<std::vector<double>, 3> sweep_velocity;
   std::vector<double> step_pressure;  // p^n, at the start of the step
   std::vector<double> normal_stress;  // explicit normal stress per cell (momentum assembly)
+  // The momentum matrices as the assembly writes them, records per row; the sparse pattern
+  // gets their values only for the Krylov fallback (solve_momentum).
+  std::array<detail::StencilRows, 3> momentum_rows;
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
   std::array<MomentumKrylov, 3> momentum_solver;
