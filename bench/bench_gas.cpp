@@ -113,17 +113,20 @@ void BM_GasStepWidth(benchmark::State& state) {
 
 // What the solver tolerances cost in accuracy, per step (the spouting start-up amplifies any
 // perturbation, so runs cannot be compared after many steps): from the pseudo-2D spout after
-// 300 tight steps, one step with pressure_tolerance 10^-a, corrector_reduction 10^-b and
-// momentum_tolerance 10^-c against one with all three at 1e-13. Counters: the largest
-// velocity difference over the largest velocity change of the step, and over the
-// time-discretisation error (two steps of dt/2 against one of dt); the largest pressure
-// difference over the pressure drop of the column; the step's pressure CG and momentum
-// Gauss-Seidel iterations.
+// 300 tight steps, one step with pressure_tolerance 10^-a, corrector_reduction 10^-b,
+// momentum_tolerance 10^-c and d correctors against one of two correctors with all three at
+// 1e-13. Counters: the largest velocity difference over the largest velocity change of the
+// step, and over the time-discretisation error (two steps of dt/2 against one of dt); the
+// same against a step of eight tight correctors (the step's equations solved together:
+// du_coupled); the largest pressure difference over the pressure drop of the column; the
+// step's pressure CG and momentum Gauss-Seidel iterations.
 void BM_GasToleranceEffect(benchmark::State& state) {
   const StaggeredGrid grid({30, 1, 200}, {0.005, 0.015, 0.005});
   const GasSources src = GasSources::empty(grid);
-  auto solver = [&](double tol, double reduction, double dt, double momentum_tol = 1e-13) {
+  auto solver = [&](double tol, double reduction, double dt, double momentum_tol = 1e-13,
+                    int correctors = 2) {
     GasSolverOptions opt;
+    opt.correctors = correctors;
     opt.pressure_tolerance = tol;
     opt.corrector_reduction = reduction;
     opt.momentum_tolerance = momentum_tol;
@@ -149,11 +152,13 @@ void BM_GasToleranceEffect(benchmark::State& state) {
   };
   const GasState ref = from_s0(solver(1e-13, 1e-13, 1e-4), 1);
   const GasState half = from_s0(solver(1e-13, 1e-13, 5e-5), 2);
+  // The step's own equations solved together: correctors until nothing changes.
+  const GasState coupled = from_s0(solver(1e-13, 1e-13, 1e-4, 1e-13, 8), 1);
   GasState s;
   for (auto _ : state)
     s = from_s0(
         solver(std::pow(10.0, -double(state.range(0))), std::pow(10.0, -double(state.range(1))),
-               1e-4, std::pow(10.0, -double(state.range(2)))),
+               1e-4, std::pow(10.0, -double(state.range(2))), static_cast<int>(state.range(3))),
         1);
   double dp = 0;
   for (std::size_t c = 0; c < ref.pressure.size(); ++c)
@@ -162,6 +167,7 @@ void BM_GasToleranceEffect(benchmark::State& state) {
   state.counters["du/step_change"] = max_diff(s, ref) / max_diff(ref, s0);
   state.counters["du/time_error"] = max_diff(s, ref) / max_diff(half, ref);
   state.counters["dp/drop"] = dp / (*hi - *lo);
+  state.counters["du_coupled/time_error"] = max_diff(s, coupled) / max_diff(half, ref);
   double p_iter = 0, m_iter = 0;
   for (int i : last.pressure_iterations) p_iter += i;
   for (int i : last.momentum_iterations) m_iter += i;
@@ -204,6 +210,7 @@ BENCHMARK(BM_GasStepPseudo2D)
     ->ArgsProduct({{0, 1, 2}, {1, 2}, {1}})
     ->Args({0, 2, 2})
     ->Args({0, 1, 2})
+    ->Args({3, 1, 2})
     ->Args({3, 2, 1})
     ->Args({3, 2, 2})
     ->Unit(benchmark::kMillisecond);
@@ -212,16 +219,18 @@ BENCHMARK(BM_GasStepWidth)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasStep3D)->ArgsProduct({{0, 1}, {1, 2}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GasToleranceEffect)
-    ->Args({10, 13, 13})
-    ->Args({10, 3, 13})
-    ->Args({10, 2, 13})
-    ->Args({8, 3, 7})
-    ->Args({7, 3, 7})
-    ->Args({6, 3, 7})
-    ->Args({5, 3, 7})
-    ->Args({8, 3, 6})
-    ->Args({8, 3, 5})
-    ->Args({6, 3, 6})
+    ->Args({10, 13, 13, 2})
+    ->Args({10, 3, 13, 2})
+    ->Args({10, 2, 13, 2})
+    ->Args({8, 3, 7, 2})
+    ->Args({8, 3, 7, 1})
+    ->Args({8, 3, 7, 3})
+    ->Args({7, 3, 7, 2})
+    ->Args({6, 3, 7, 2})
+    ->Args({5, 3, 7, 2})
+    ->Args({8, 3, 6, 2})
+    ->Args({8, 3, 5, 2})
+    ->Args({6, 3, 6, 2})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoiseuilleAccuracy)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
