@@ -50,6 +50,9 @@ GasSolverOptions scene_options(const Scene& s) {
   GasSolverOptions o;
   o.time_step = s.flow_dt;
   o.gravity = s.gravity ? Point3{0, 0, -9.81} : Point3{0, 0, 0};
+  o.correctors = s.gas_spec->correctors;
+  o.pressure_tolerance = s.gas_spec->pressure_tolerance;
+  o.pressure_solver = parse_pressure_solver(s.gas_spec->pressure_solver);
   return o;
 }
 
@@ -125,13 +128,15 @@ void GasPhase::step(ParticleState& particles, StageTimes& times) {
 std::string GasPhase::describe() const {
   const StaggeredGrid& g = gas_.grid();
   const GasSpec& s = *scene_.gas_spec;
-  char buf[320];
+  char buf[448];
   std::snprintf(buf, sizeof buf,
                 "gas: %d x %d x %d cells of %.4g x %.4g x %.4g m, %zu inflow sections, drag %s, "
-                "kernel %s (a = %g), pressure probe at (%.4g, %.4g, %.4g) m, %g Hz",
+                "kernel %s (a = %g), pressure probe at (%.4g, %.4g, %.4g) m, %g Hz; %d "
+                "corrector(s), pressure tolerance %g, %s",
                 g.n(0), g.n(1), g.n(2), g.h(0), g.h(1), g.h(2), s.inflow.size(), s.drag.c_str(),
                 s.kernel.c_str(), s.cube_ratio, s.probe.x, s.probe.y, s.probe.z,
-                probes_.sample_rate());
+                probes_.sample_rate(), s.correctors, s.pressure_tolerance,
+                s.pressure_solver.c_str());
   return buf;
 }
 

@@ -133,6 +133,34 @@ TEST(Scene, RefusesGasKeysWithTheFix) {
   const std::string probe = error_of(replace(spout, "probe = [\"0.01 m\", \"0.01 m\", \"0.005 m\"]",
                                              "probe = [\"0.01 m\", \"0.01 m\", \"0.5 m\"]"));
   EXPECT_NE(probe.find("probe"), std::string::npos) << probe;
+  const std::string none = error_of(replace(spout, "[gas]\n", "[gas]\ncorrectors = 0\n"));
+  EXPECT_NE(none.find("correctors"), std::string::npos) << none;
+  const std::string half = error_of(replace(spout, "[gas]\n", "[gas]\ncorrectors = 1.5\n"));
+  EXPECT_NE(half.find("correctors"), std::string::npos) << half;
+  const std::string loose =
+      error_of(replace(spout, "[gas]\n", "[gas]\npressure_tolerance = 0.1\n"));
+  EXPECT_NE(loose.find("pressure_tolerance"), std::string::npos) << loose;
+  const std::string lu = error_of(replace(spout, "[gas]\n", "[gas]\npressure_solver = \"lu\"\n"));
+  EXPECT_NE(lu.find("cg_band_cholesky"), std::string::npos) << lu;
+}
+
+// The flow solver's choices reach the solver; by default its own defaults.
+TEST(Scene, GasSolverChoicesReachTheSolver) {
+  const std::string spout = read_file(std::string(SFB_SOURCE_DIR) + "/scenes/small_spout.toml");
+  const Simulation plain(parse_scene(spout, "spout.toml"));
+  ASSERT_NE(plain.gas(), nullptr);
+  const sfb::dpm::GasSolverOptions defaults;
+  EXPECT_EQ(plain.gas()->solver().options().correctors, defaults.correctors);
+  EXPECT_EQ(plain.gas()->solver().options().pressure_tolerance, defaults.pressure_tolerance);
+  EXPECT_EQ(plain.gas()->solver().options().pressure_solver, defaults.pressure_solver);
+  const Simulation chosen(
+      parse_scene(replace(spout, "[gas]\n",
+                          "[gas]\ncorrectors = 1\npressure_tolerance = 1e-6\npressure_solver = "
+                          "\"cg_multigrid\"\n"),
+                  "spout.toml"));
+  EXPECT_EQ(chosen.gas()->solver().options().correctors, 1);
+  EXPECT_EQ(chosen.gas()->solver().options().pressure_tolerance, 1e-6);
+  EXPECT_EQ(chosen.gas()->solver().options().pressure_solver, PressureSolverKind::cg_multigrid);
 }
 
 TEST(Scene, DropletsWithoutGasOrTheirTableAreRefused) {

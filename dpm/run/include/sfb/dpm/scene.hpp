@@ -46,6 +46,10 @@ struct GasSpec {
   Vec3 probe;  // m, the pressure probe (default: mid-width, mid-depth, 0.01 m up; thesis 4.2.2)
   std::string drag = "koch-hill", kernel = "cube";
   double cube_ratio = 5;
+  // The flow solver's accuracy-for-time choices (docs/accuracy-vs-cost.md "Gas solver").
+  int correctors = 2;
+  double pressure_tolerance = 1e-8;
+  std::string pressure_solver = "automatic";
 };
 
 struct OutputSpec {
