@@ -69,7 +69,7 @@ void GasSolver::Impl::momentum_sweep(int a) {
 #pragma omp for schedule(static)
     for (long f = 0; f < nf; ++f) old_u[f] = u[f];
 #pragma omp for schedule(static)
-    for (long f0 = 0; f0 < nf; f0 += 256)
+    for (long f0 = 0; f0 < nf; f0 += 256)  // one call per 256 rows (the kernel's own loop)
       detail::residual_in_column_order(rows, rhs, old_u, res.data(), f0, std::min(nf, f0 + 256));
     const double A = g.face_area(a);
     const double* p = s.pressure.data();
