@@ -68,15 +68,28 @@ void for_each_momentum_axis(const std::array<bool, 3>& active, F&& f) {
 
 }  // namespace
 
+namespace {
+constexpr PressureSolverKind kPressureSolvers[] = {
+    PressureSolverKind::automatic, PressureSolverKind::cg_multigrid,
+    PressureSolverKind::cg_band_cholesky, PressureSolverKind::cg_incomplete_cholesky,
+    PressureSolverKind::cg_jacobi};
+}
+
+const std::vector<std::string>& pressure_solver_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const PressureSolverKind k : kPressureSolvers) v.emplace_back(pressure_solver_name(k));
+    return v;
+  }();
+  return names;
+}
+
 PressureSolverKind parse_pressure_solver(const std::string& name) {
-  if (name == "cg_multigrid") return PressureSolverKind::cg_multigrid;
-  if (name == "cg_incomplete_cholesky") return PressureSolverKind::cg_incomplete_cholesky;
-  if (name == "cg_jacobi") return PressureSolverKind::cg_jacobi;
-  if (name == "cg_band_cholesky") return PressureSolverKind::cg_band_cholesky;
-  if (name == "automatic") return PressureSolverKind::automatic;
-  throw InputError(
-      "", "gas pressure solver '" + name + "'",
-      "one of automatic, cg_multigrid, cg_incomplete_cholesky, cg_jacobi, cg_band_cholesky");
+  for (const PressureSolverKind k : kPressureSolvers)
+    if (name == pressure_solver_name(k)) return k;
+  std::string list;
+  for (const std::string& n : pressure_solver_names()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("", "gas pressure solver '" + name + "'", "one of " + list);
 }
 
 const char* pressure_solver_name(PressureSolverKind k) {

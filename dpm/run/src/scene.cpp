@@ -8,6 +8,7 @@
 
 #include "sfb/core/config.hpp"
 #include "sfb/core/error.hpp"
+#include "sfb/dpm/gas/solver.hpp"
 
 namespace sfb::dpm {
 namespace {
@@ -82,10 +83,7 @@ void read_gas(const Reader& top, Scene& s) {
   g.correctors = static_cast<int>(r.integer("correctors", g.correctors, Range::closed(1, 10)));
   g.pressure_tolerance =
       r.number("pressure_tolerance", g.pressure_tolerance, Range::closed(1e-14, 1e-3));
-  g.pressure_solver = r.choice(
-      "pressure_solver",
-      {"automatic", "cg_multigrid", "cg_band_cholesky", "cg_incomplete_cholesky", "cg_jacobi"},
-      g.pressure_solver);
+  g.pressure_solver = r.choice("pressure_solver", pressure_solver_names(), g.pressure_solver);
   g.probe = {s.size.x / 2, s.size.y / 2, 0.01};
   if (r.has("probe")) g.probe = vec3(r, "probe", D::kLength);
   for (int a = 0; a < 3; ++a)

@@ -37,6 +37,7 @@ enum class PressureSolverKind {
 };
 PressureSolverKind parse_pressure_solver(const std::string& name);  // InputError if unknown
 const char* pressure_solver_name(PressureSolverKind k);
+const std::vector<std::string>& pressure_solver_names();  // all, `automatic` first
 
 struct GasSolverOptions {
   double time_step = 1e-4;  // δt_flow, s
