@@ -179,15 +179,10 @@ GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* 
   const long n = rows.n, s2 = rows.s2;
   // x and the updates with a plane of zeros on either side (so no bounds tests).
   thread_local std::vector<double> padded, padded_delta;
-  for (auto* v : {&padded, &padded_delta}) {
-    v->resize(static_cast<std::size_t>(n + 2 * s2));
-    std::fill(v->begin(), v->begin() + s2, 0.0);
-    std::fill(v->end() - s2, v->end(), 0.0);
-  }
-  double* xp = padded.data() + s2;
+  double* xp = with_zero_pads(padded, n, s2);
   std::copy(x, x + n, xp);
+  double* delta = with_zero_pads(padded_delta, n, s2);
   const Rows m{rows.c.data(), rows.s1, s2};
-  double* delta = padded_delta.data() + s2;
   const GaussSeidelResult res = rows.y
                                     ? solve<true>(m, b, xp, delta, n, tolerance, max_sweeps, slow)
                                     : solve<false>(m, b, xp, delta, n, tolerance, max_sweeps, slow);

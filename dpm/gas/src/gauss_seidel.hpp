@@ -6,6 +6,7 @@
 // early when a sweep reduces the residual by less than `slow` (viscous-dominated cases with
 // large time steps), and the caller then finishes with a Krylov solver. Serial and in one
 // fixed order: the same result for any thread count. Internal to sfb_dpm_gas.
+#include <algorithm>
 #include <vector>
 
 #include "sfb/dpm/gas/grid.hpp"
@@ -35,6 +36,15 @@ struct StencilRows {
   // Record position of the diagonal (slot 0) or of the neighbour along `axis` on `side`.
   static constexpr int position(int axis, int side) { return 3 + side * (axis + 1); }
 };
+
+// v sized for n values with `pad` zeros on either side (a stencil's reach past the first and
+// last plane); returns where the first value goes.
+inline double* with_zero_pads(std::vector<double>& v, long n, long pad) {
+  v.resize(static_cast<std::size_t>(n + 2 * pad));
+  std::fill(v.begin(), v.begin() + pad, 0.0);
+  std::fill(v.end() - pad, v.end(), 0.0);
+  return v.data() + pad;
+}
 
 GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
                                          double tolerance, int max_sweeps, double slow = 0.5);

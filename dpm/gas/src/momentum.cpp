@@ -54,12 +54,8 @@ void GasSolver::Impl::momentum_sweep(int a) {
   const detail::StencilRows& rows = momentum_rows[a];
   const long nf = rows.n, pad = rows.s2;
   std::vector<double>& res = sweep_residual[a];
-  std::vector<double>& padded = sweep_velocity[a];
   res.resize(nf);
-  padded.resize(nf + 2 * pad);
-  std::fill(padded.begin(), padded.begin() + pad, 0.0);
-  std::fill(padded.end() - pad, padded.end(), 0.0);
-  double* old_u = padded.data() + pad;
+  double* old_u = detail::with_zero_pads(sweep_velocity[a], nf, pad);
   const double* rhs = momentum_rhs[a].data();
   constexpr int kRecord = detail::StencilRows::kRecord;
   constexpr int kDiagonal = detail::StencilRows::position(0, 0);
