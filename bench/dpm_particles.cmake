@@ -12,3 +12,8 @@ set_target_properties(bench_drag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 add_executable(bench_mapping bench_mapping.cpp)
 target_link_libraries(bench_mapping PRIVATE sfb::dpm_coupling)
 set_target_properties(bench_mapping PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# A flow step's particle-gas coupling (map + forces) in the 3-D and granulator configurations.
+add_executable(bench_coupling bench_coupling.cpp)
+target_link_libraries(bench_coupling PRIVATE sfb::dpm_coupling)
+set_target_properties(bench_coupling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -72,7 +72,9 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   // Porosity (3.48).
   std::vector<double>& eps = sources.porosity;
   eps.assign(grid_.cells(), 0.0);
-  for (std::size_t i = 0; i < np; ++i) st.distribute(kCells, eps, i, M_PI / 6 * d[i] * d[i] * d[i]);
+  std::vector<double> volume(np);
+  for (std::size_t i = 0; i < np; ++i) volume[i] = M_PI / 6 * d[i] * d[i] * d[i];
+  st.distribute_all<1>(kCells, {eps.data()}, volume);
   const double v_cell = grid_.cell_volume();
   for (std::size_t c = 0; c < eps.size(); ++c) {
     eps[c] = 1 - eps[c] / v_cell;
@@ -91,8 +93,10 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   r.drag.resize(np);
   r.coefficient.resize(np);
   r.reynolds.resize(np);
-  // The drag coefficient of each particle from its own stencils (in parallel), then the
-  // reaction distributed in particle order (serial, so sums do not depend on the threads).
+  // The drag coefficient of each particle from its own stencils, then the reaction distributed
+  // (both in parallel; the sums do not depend on the threads: distribute_all).
+  std::array<std::vector<double>, 3> reaction;  // per axis and particle: beta V, beta V v_p
+  for (std::vector<double>& r_a : reaction) r_a.resize(2 * np);
   const auto n = static_cast<long>(np);
 #pragma omp parallel for schedule(static) if (np >= kParallelParticles)
   for (long k = 0; k < n; ++k) {
@@ -100,8 +104,9 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
     DragInput in;
     in.d_p = d[i];
     in.mu_f = viscosity_;
-    in.eps_p = 1 - st.interpolate(kCells, eps, i);  // (3.49)
-    in.rho_f = st.interpolate(kCells, gas.density, i);
+    const auto [eps_f, rho_f] = st.interpolate<2>(kCells, {eps.data(), gas.density.data()}, i);
+    in.eps_p = 1 - eps_f;  // (3.49)
+    in.rho_f = rho_f;
     Vec3 uf;
     for (int a = 0; a < 3; ++a) {
       const auto A = static_cast<std::size_t>(a);
@@ -113,16 +118,17 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
     r.coefficient[i] = volume * drag_(in);  // V beta / eps_p, kg s-1
     r.reynolds[i] = particle_reynolds(in);
     r.drag[i] = r.coefficient[i] * slip;
-  }
-  for (std::size_t i = 0; i < np; ++i) {
     const double c = r.coefficient[i];
-    r.total += r.drag[i];
     for (int a = 0; a < 3; ++a) {
-      const auto A = static_cast<std::size_t>(a);
-      if (u[A].empty()) continue;  // no interior faces: one cell deep
-      st.distribute(faces_of(a), beta[A], i, c / v_cell);
-      st.distribute(faces_of(a), beta_v[A], i, c * p.velocity[i][a] / v_cell);
+      reaction[static_cast<std::size_t>(a)][2 * i] = c / v_cell;
+      reaction[static_cast<std::size_t>(a)][2 * i + 1] = c * p.velocity[i][a] / v_cell;
     }
+  }
+  for (std::size_t i = 0; i < np; ++i) r.total += r.drag[i];
+  for (int a = 0; a < 3; ++a) {
+    const auto A = static_cast<std::size_t>(a);
+    if (u[A].empty()) continue;  // no interior faces: one cell deep
+    st.distribute_all<2>(faces_of(a), {beta[A].data(), beta_v[A].data()}, reaction[A]);
   }
   // Back onto the gas's face arrays (boundary faces: no drag, their velocity is prescribed).
   for (int a = 0; a < 3; ++a) {
@@ -169,8 +175,10 @@ GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
         uf[a] = p.velocity[i][a];
         continue;
       }
-      uf[a] = mapped.stencils.interpolate(faces_of(a), u[A], i);
-      gp[a] = mapped.stencils.interpolate(faces_of(a), grad[A], i);
+      const auto [u_a, grad_a] =
+          mapped.stencils.interpolate<2>(faces_of(a), {u[A].data(), grad[A].data()}, i);
+      uf[a] = u_a;
+      gp[a] = grad_a;
     }
     f.drag[i] = mapped.coefficient[i] * (uf - p.velocity[i]);
     f.pressure[i] = -volume * gp;

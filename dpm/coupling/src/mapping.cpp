@@ -79,19 +79,28 @@ std::array<int, 3> Mapping::nodes(Lattice l) const {
   return n;
 }
 
-void Mapping::weights_1d(int axis, double x, double d_p, bool faces,
-                         std::vector<std::pair<int, double>>& out) const {
-  out.clear();
+// Calls f with the kernel's 1-D cumulative profile cdf(t, r): one instantiation per shape, so
+// the profile is inlined where the weights are formed.
+template <class F>
+void Mapping::with_profile(F&& f) const {
+  if (kernel_.shape == KernelSpec::Shape::kSmooth)
+    f([](double t, double r) { return tent_cdf(t, r); });
+  else
+    f([](double t, double r) { return top_hat_cdf(t, r); });
+}
+
+template <class Cdf, class Emit>
+void Mapping::profile_weights(Cdf cdf_of, int axis, double x, double d_p, bool faces,
+                              Emit&& emit) const {
   const int n = grid_.cells[static_cast<std::size_t>(axis)];
   const double h = grid_.spacing[axis], len = n * h;
   const double xc = x - grid_.origin[axis];
   const double r = half_width(kernel_, d_p);
-  const bool tent = kernel_.shape == KernelSpec::Shape::kSmooth;
   if (faces && n < 2) return;  // no interior faces along this axis: nothing to carry the value
   // Folding by images: centres 2kL + x and 2kL - x whose support reaches into [0, L]. Away
   // from the walls the particle is its only image; a profile narrower than the box needs at
   // most its mirror in the nearer wall.
-  auto cdf = [&](double t) { return tent ? tent_cdf(t, r) : top_hat_cdf(t, r); };
+  auto cdf = [&](double t) { return cdf_of(t, r); };
   double centres[8];
   int images = 0;
   if (xc - r >= 0 && xc + r <= len) {
@@ -121,7 +130,7 @@ void Mapping::weights_1d(int axis, double x, double d_p, bool faces,
     const int last = std::clamp(static_cast<int>(std::floor(hi / h)), 0, n - 1);
     for (int i = first; i <= last; ++i) {
       const double w = mass(i * h, (i + 1) * h);
-      if (w > 0) out.emplace_back(i, w);
+      if (w > 0) emit(i, w);
     }
     return;
   }
@@ -131,8 +140,16 @@ void Mapping::weights_1d(int axis, double x, double d_p, bool faces,
   for (int i = first; i <= last; ++i) {
     const double u = i == 1 ? 0.0 : (i - 0.5) * h, v = i == n - 1 ? len : (i + 0.5) * h;
     const double w = mass(u, v);
-    if (w > 0) out.emplace_back(i - 1, w);
+    if (w > 0) emit(i - 1, w);
   }
+}
+
+void Mapping::weights_1d(int axis, double x, double d_p, bool faces,
+                         std::vector<std::pair<int, double>>& out) const {
+  out.clear();
+  with_profile([&](auto cdf) {
+    profile_weights(cdf, axis, x, d_p, faces, [&](int i, double w) { out.emplace_back(i, w); });
+  });
 }
 
 void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
@@ -169,14 +186,15 @@ void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_
     b.start_.assign(1, 0);
     b.index_.clear();
     b.weight_.clear();
-    std::vector<std::pair<int, double>> w;
-    for (std::size_t p = begin; p < end; ++p)
-      for (int a = 0; a < 3; ++a)
-        for (const bool faces : {false, true}) {
-          weights_1d(a, x[p][a], d_p[p], faces, w);
-          for (const auto& [i, wi] : w) b.index_.push_back(i), b.weight_.push_back(wi);
-          b.start_.push_back(b.index_.size());
-        }
+    with_profile([&](auto cdf) {
+      auto emit = [&](int i, double w) { b.index_.push_back(i), b.weight_.push_back(w); };
+      for (std::size_t p = begin; p < end; ++p)
+        for (int a = 0; a < 3; ++a)
+          for (const bool faces : {false, true}) {
+            profile_weights(cdf, a, x[p][a], d_p[p], faces, emit);
+            b.start_.push_back(b.index_.size());
+          }
+    });
 #pragma omp barrier
 #pragma omp single
     {
@@ -195,6 +213,49 @@ void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_
     std::copy(b.weight_.begin(), b.weight_.end(), out.weight_.begin() + static_cast<long>(offset));
   }
 }
+
+template <std::size_t K>
+void ParticleStencils::distribute_all(Lattice l, const std::array<double*, K>& fields,
+                                      const std::vector<double>& values) const {
+  const std::size_t np = size();
+  std::vector<int>& bounds = plane_bounds_;
+#pragma omp parallel if (np >= kParallelParticles)
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    {
+      // Thread t's planes: from bounds[t] to bounds[t + 1], cut where the count of particles
+      // by their first plane passes t / threads of them.
+      const int planes = dims_[static_cast<std::size_t>(l)][2];
+      std::vector<std::size_t> below(static_cast<std::size_t>(planes) + 1, 0);
+      for (std::size_t p = 0; p < np; ++p)
+        ++below[static_cast<std::size_t>(this->planes(l, p).first) + 1];
+      for (int z = 0; z < planes; ++z) below[z + 1] += below[z];
+      bounds.assign(static_cast<std::size_t>(threads) + 1, planes);
+      bounds[0] = 0;
+      for (int u = 1, z = 0; u < threads; ++u) {
+        while (z < planes && below[z] * threads < np * u) ++z;
+        bounds[u] = z;
+      }
+    }
+    const int z0 = bounds[t], z1 = bounds[t + 1];
+    for (std::size_t p = 0; p < np; ++p) {
+      const auto [first, end] = planes(l, p);
+      if (end <= z0 || first >= z1) continue;
+      const double* v = values.data() + K * p;
+      for_each(
+          l, p,
+          [&](std::size_t node, double w) {
+            for (std::size_t k = 0; k < K; ++k) fields[k][node] += w * v[k];
+          },
+          z0, z1);
+    }
+  }
+}
+template void ParticleStencils::distribute_all<1>(Lattice, const std::array<double*, 1>&,
+                                                  const std::vector<double>&) const;
+template void ParticleStencils::distribute_all<2>(Lattice, const std::array<double*, 2>&,
+                                                  const std::vector<double>&) const;
 
 std::vector<double> Mapping::porosity(const std::vector<Vec3>& x,
                                       const std::vector<double>& d) const {

@@ -1,14 +1,22 @@
 // Particle-grid mapping (thesis 3.4): weights that sum to one everywhere (folding at walls and
 // corners, cells smaller than a particle), the uniform porosity of a uniform lattice up to the
-// walls, Newton's third law for the distributed force, and Fig. 5.11's scatter comparison.
+// walls, Newton's third law for the distributed force, Fig. 5.11's scatter comparison, and the
+// whole-set forms' bits.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <random>
 
 #include "sfb/core/error.hpp"
 #include "sfb/dpm/mapping.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace sfb::dpm;
 
@@ -149,5 +157,51 @@ TEST(Mapping, DensePlugOnFineCellsStaysPhysical) {
   for (double v : e) {
     ASSERT_TRUE(std::isfinite(v));
     ASSERT_NEAR(v, 0.36, 1e-9);
+  }
+}
+
+// The whole-set forms the coupling uses (distribute_all on several threads, interpolate of two
+// fields at once) give the same bits as distribute() and interpolate() particle by particle, on
+// any number of threads, on every lattice, with walls folding and a bed denser at the bottom.
+TEST(Mapping, WholeSetFormsGiveTheBitsOfOneParticleAtATime) {
+  const double d = 3e-3;
+  const GridGeometry g = box(5e-3, {12, 6, 40});
+  const Mapping m({KernelSpec::Shape::kCube, 5}, g, d);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t np = 2 * kParallelParticles;
+  std::vector<Vec3> x(np);
+  for (Vec3& p : x)
+    p = {d / 2 + u(rng) * (0.06 - d), d / 2 + u(rng) * (0.03 - d), 0.2 * u(rng) * u(rng) + d};
+  const std::vector<double> diameter(np, d);
+  ParticleStencils st;
+  m.stencils(x, diameter, st);
+  std::vector<double> values(2 * np);
+  for (double& v : values) v = u(rng) - 0.3;
+  for (int l = 0; l < 4; ++l) {
+    const auto lattice = static_cast<Lattice>(l);
+    const std::array<int, 3> n = m.nodes(lattice);
+    const auto nodes = static_cast<std::size_t>(n[0] * n[1] * n[2]);
+    std::vector<double> a(nodes, 0.0), b(nodes, 0.0);
+    for (std::size_t p = 0; p < np; ++p) {
+      st.distribute(lattice, a, p, values[2 * p]);
+      st.distribute(lattice, b, p, values[2 * p + 1]);
+    }
+    for (int threads : {1, 2, 3}) {
+#ifdef _OPENMP
+      omp_set_num_threads(threads);
+#endif
+      std::vector<double> a2(nodes, 0.0), b2(nodes, 0.0);
+      st.distribute_all<2>(lattice, {a2.data(), b2.data()}, values);
+      ASSERT_EQ(0, std::memcmp(a.data(), a2.data(), nodes * sizeof(double))) << l << threads;
+      ASSERT_EQ(0, std::memcmp(b.data(), b2.data(), nodes * sizeof(double))) << l << threads;
+    }
+    for (std::size_t p = 0; p < np; p += 7) {
+      const auto both = st.interpolate<2>(lattice, {a.data(), b.data()}, p);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(both[0]),
+                std::bit_cast<std::uint64_t>(st.interpolate(lattice, a, p)));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(both[1]),
+                std::bit_cast<std::uint64_t>(st.interpolate(lattice, b, p)));
+    }
   }
 }

@@ -12,7 +12,9 @@
 // of a profile beyond a wall is mirrored back, so the weights over the nodes always sum to one,
 // whatever the cell size, and the order of folding at a corner does not matter.
 #include <array>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sfb/dpm/vec3.hpp"
@@ -61,19 +63,36 @@ class ParticleStencils {
   std::size_t size() const { return start_.empty() ? 0 : (start_.size() - 1) / 6; }
   // sum_j w_j field_j over particle p's stencil on lattice l (3.49).
   double interpolate(Lattice l, const std::vector<double>& field, std::size_t p) const {
-    double v = 0;
-    for_each(l, p, [&](std::size_t node, double w) { v += w * field[node]; });
+    return interpolate<1>(l, {field.data()}, p)[0];
+  }
+  // The same for K fields at once (one pass over the stencil), each sum in the same order.
+  template <std::size_t K>
+  std::array<double, K> interpolate(Lattice l, const std::array<const double*, K>& fields,
+                                    std::size_t p) const {
+    std::array<double, K> v{};
+    for_each(l, p, [&](std::size_t node, double w) {
+      for (std::size_t k = 0; k < K; ++k) v[k] += w * fields[k][node];
+    });
     return v;
   }
   // field_j += w_j value (3.5).
   void distribute(Lattice l, std::vector<double>& field, std::size_t p, double value) const {
     for_each(l, p, [&](std::size_t node, double w) { field[node] += w * value; });
   }
+  // distribute() of every particle p in order, K fields at once: fields[k][j] += w_j
+  // values[K p + k] (3.5, 3.48). On several threads each thread adds only into its own range of
+  // the lattice's z-planes (an equal share of the particles), so every node still sums its
+  // particles in particle order: the same bits on any number of threads. K = 1 or 2.
+  template <std::size_t K>
+  void distribute_all(Lattice l, const std::array<double*, K>& fields,
+                      const std::vector<double>& values) const;
 
  private:
   friend class Mapping;
+  // f(node, w) over particle p's stencil on lattice l, in its planes z_begin <= z < z_end.
   template <class F>
-  void for_each(Lattice l, std::size_t p, F f) const {
+  void for_each(Lattice l, std::size_t p, F f, int z_begin = 0,
+                int z_end = std::numeric_limits<int>::max()) const {
     const int li = static_cast<int>(l);
     std::size_t lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -81,11 +100,22 @@ class ParticleStencils {
       lo[a] = start_[r], hi[a] = start_[r + 1];
     }
     const std::array<int, 3>& n = dims_[static_cast<std::size_t>(li)];
-    for (std::size_t z = lo[2]; z < hi[2]; ++z)
-      for (std::size_t y = lo[1]; y < hi[1]; ++y)
+    for (std::size_t z = lo[2]; z < hi[2]; ++z) {
+      if (index_[z] < z_begin || index_[z] >= z_end) continue;
+      const double wz = weight_[z];
+      for (std::size_t y = lo[1]; y < hi[1]; ++y) {
+        const double wy = weight_[y];
+        const auto row = static_cast<std::size_t>((index_[z] * n[1] + index_[y]) * n[0]);
         for (std::size_t x = lo[0]; x < hi[0]; ++x)
-          f(static_cast<std::size_t>((index_[z] * n[1] + index_[y]) * n[0] + index_[x]),
-            weight_[x] * weight_[y] * weight_[z]);
+          f(row + static_cast<std::size_t>(index_[x]), weight_[x] * wy * wz);
+      }
+    }
+  }
+  // The first node plane of particle p's stencil along z on lattice l, and one past its last.
+  std::pair<int, int> planes(Lattice l, std::size_t p) const {
+    const std::size_t r = 6 * p + 4 + (l == Lattice::kFacesZ ? 1 : 0);
+    if (start_[r] == start_[r + 1]) return {0, 0};
+    return {index_[start_[r]], index_[start_[r + 1] - 1] + 1};
   }
   std::array<std::array<int, 3>, 4> dims_{};  // node counts of each lattice
   // Particle p's weights along axis a for cells (k = 0) or faces (k = 1) are entries
@@ -93,6 +123,7 @@ class ParticleStencils {
   std::vector<std::size_t> start_;
   std::vector<int> index_;
   std::vector<double> weight_;
+  mutable std::vector<int> plane_bounds_;  // scratch of distribute_all()
 };
 
 class Mapping {
@@ -119,6 +150,12 @@ class Mapping {
   const KernelSpec& kernel() const { return kernel_; }
 
  private:
+  template <class F>
+  void with_profile(F&& f) const;
+  // The 1-D weights along `axis` of a particle of diameter d_p at x on the cells (or the
+  // interior faces), cdf(t, r) the profile's: emit(node, w) for each w > 0, nodes ascending.
+  template <class Cdf, class Emit>
+  void profile_weights(Cdf cdf, int axis, double x, double d_p, bool faces, Emit&& emit) const;
   void weights_1d(int axis, double x, double d_p, bool faces,
                   std::vector<std::pair<int, double>>& out) const;
   KernelSpec kernel_;
