@@ -167,51 +167,61 @@ void Mapping::stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const {
       }
 }
 
+// The most 1-D weights a particle of diameter up to d_max has along any axis: its support
+// [x - r, x + r] clipped to the box meets at most floor(2r/h) + 2 cells (or interior faces; a
+// margin for the round-off of x/h), and never more than the axis has.
+int Mapping::slot_width(double d_max) const {
+  const double r = half_width(kernel_, d_max);
+  int slot = 1;
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid_.cells[static_cast<std::size_t>(a)];
+    slot =
+        std::max(slot, std::min(n, static_cast<int>(2 * r / grid_.spacing[a] * (1 + 1e-12)) + 2));
+  }
+  return slot;
+}
+
 void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
                        ParticleStencils& out) const {
-  // Each thread fills the weights of one contiguous block of particles into its own buffers
-  // (kept between calls: no allocation in the steady state), then copies them to their place
-  // in `out`, so the result does not depend on the thread count.
+  // Every row has a slot of the same size, so each particle's rows are written in place, on any
+  // thread: the result does not depend on the thread count.
   const std::size_t np = x.size();
-  std::vector<ParticleStencils>& blocks = blocks_;
   for (int l = 0; l < 4; ++l)
     out.dims_[static_cast<std::size_t>(l)] = nodes(static_cast<Lattice>(l));
-#pragma omp parallel if (np >= kParallelParticles)
-  {
-#pragma omp single
-    blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = np * t / blocks.size(), end = np * (t + 1) / blocks.size();
-    ParticleStencils& b = blocks[t];
-    b.start_.assign(1, 0);
-    b.index_.clear();
-    b.weight_.clear();
-    with_profile([&](auto cdf) {
-      auto emit = [&](int i, double w) { b.index_.push_back(i), b.weight_.push_back(w); };
-      for (std::size_t p = begin; p < end; ++p)
-        for (int a = 0; a < 3; ++a)
-          for (const bool faces : {false, true}) {
-            profile_weights(cdf, a, x[p][a], d_p[p], faces, emit);
-            b.start_.push_back(b.index_.size());
-          }
-    });
-#pragma omp barrier
-#pragma omp single
-    {
-      std::size_t total = 0;
-      for (const ParticleStencils& block : blocks) total += block.index_.size();
-      out.start_.resize(6 * np + 1);
-      out.index_.resize(total);
-      out.weight_.resize(total);
-      out.start_[6 * np] = total;
+  double d_max = 0;
+  for (const double d : d_p) d_max = std::max(d_max, d);
+  const int slot = slot_width(d_max);
+  out.slot_ = slot;
+  out.first_.resize(6 * np);
+  out.count_.resize(6 * np);
+  out.weight_.resize(6 * np * static_cast<std::size_t>(slot));
+  bool overflow = false;
+  with_profile([&](auto cdf) {
+    const auto n = static_cast<long>(np);
+#pragma omp parallel for schedule(static) reduction(|| : overflow) if (np >= kParallelParticles)
+    for (long k = 0; k < n; ++k) {
+      const auto p = static_cast<std::size_t>(k);
+      for (int a = 0; a < 3; ++a)
+        for (const int faces : {0, 1}) {
+          const std::size_t row = 6 * p + 2 * static_cast<std::size_t>(a) + faces;
+          double* w = out.weight_.data() + row * static_cast<std::size_t>(slot);
+          int first = -1, count = 0;
+          // The nodes come in ascending order, and next to each other: a gap (none of the
+          // kernels leaves one) would get zero weights, which add nothing.
+          profile_weights(cdf, a, x[p][a], d_p[p], faces == 1, [&](int i, double wi) {
+            if (first < 0) first = i;
+            for (; first + count < i && count < slot; ++count) w[count] = 0;
+            if (count < slot)
+              w[count++] = wi;
+            else
+              overflow = true;
+          });
+          out.first_[row] = std::max(first, 0);
+          out.count_[row] = count;
+        }
     }
-    std::size_t offset = 0;  // entries of the blocks before this one
-    for (std::size_t u = 0; u < t; ++u) offset += blocks[u].index_.size();
-    for (std::size_t k = 0; k + 1 < b.start_.size(); ++k)
-      out.start_[6 * begin + k] = offset + b.start_[k];
-    std::copy(b.index_.begin(), b.index_.end(), out.index_.begin() + static_cast<long>(offset));
-    std::copy(b.weight_.begin(), b.weight_.end(), out.weight_.begin() + static_cast<long>(offset));
-  }
+  });
+  if (overflow) throw RuntimeError("mapping: a particle's stencil is wider than its slot");
 }
 
 template <std::size_t K>

@@ -205,3 +205,42 @@ TEST(Mapping, WholeSetFormsGiveTheBitsOfOneParticleAtATime) {
     }
   }
 }
+
+// Every kernel, cells from half a particle to four particles wide, particles against the walls:
+// the stencils of a whole set (Mapping::stencils, fixed-size rows) interpolate with the same
+// bits as each particle's own stencil (Mapping::stencil), on all four lattices.
+TEST(Mapping, StencilsOfASetMatchEachParticlesOwn) {
+  const double d = 4e-3;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (double ratio : {0.5, 1.0, 4.0}) {
+    const GridGeometry g = box(
+        ratio * d,
+        {std::max(2, int(12 / ratio)), std::max(1, int(4 / ratio)), std::max(2, int(20 / ratio))});
+    for (const KernelSpec& k : kKernels) {
+      if (k.shape == KernelSpec::Shape::kHoomans && ratio < 1) continue;
+      const Mapping m(k, g, d);
+      std::vector<Vec3> x(300);
+      std::vector<double> diameter(x.size());
+      for (std::size_t p = 0; p < x.size(); ++p) {
+        diameter[p] = d * (0.6 + 0.4 * u(rng));
+        const double r = diameter[p] / 2;
+        for (int a = 0; a < 3; ++a)  // a third of them touching a wall
+          x[p][a] =
+              p % 3 == 0 ? (a == 0 ? r : g.length(a) - r) : r + u(rng) * (g.length(a) - 2 * r);
+      }
+      ParticleStencils st;
+      m.stencils(x, diameter, st);
+      for (int l = 0; l < 4; ++l) {
+        const auto lattice = static_cast<Lattice>(l);
+        const std::array<int, 3> n = m.nodes(lattice);
+        std::vector<double> field(static_cast<std::size_t>(std::max(0, n[0] * n[1] * n[2])));
+        for (double& f : field) f = u(rng);
+        for (std::size_t p = 0; p < x.size(); ++p)
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(st.interpolate(lattice, field, p)),
+                    std::bit_cast<std::uint64_t>(m.interpolate(field, x[p], diameter[p], lattice)))
+              << "ratio " << ratio << " kernel " << int(k.shape) << " lattice " << l;
+      }
+    }
+  }
+}

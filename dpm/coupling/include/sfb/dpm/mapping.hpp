@@ -60,7 +60,7 @@ inline constexpr std::size_t kParallelParticles = 4096;
 // Computed once per flow step and used for every quantity mapped with it.
 class ParticleStencils {
  public:
-  std::size_t size() const { return start_.empty() ? 0 : (start_.size() - 1) / 6; }
+  std::size_t size() const { return first_.size() / 6; }
   // sum_j w_j field_j over particle p's stencil on lattice l (3.49).
   double interpolate(Lattice l, const std::vector<double>& field, std::size_t p) const {
     return interpolate<1>(l, {field.data()}, p)[0];
@@ -94,34 +94,33 @@ class ParticleStencils {
   void for_each(Lattice l, std::size_t p, F f, int z_begin = 0,
                 int z_end = std::numeric_limits<int>::max()) const {
     const int li = static_cast<int>(l);
-    std::size_t lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t r = 6 * p + 2 * static_cast<std::size_t>(a) + (li - 1 == a ? 1 : 0);
-      lo[a] = start_[r], hi[a] = start_[r + 1];
-    }
+    std::size_t row[3];
+    for (int a = 0; a < 3; ++a)
+      row[a] = 6 * p + 2 * static_cast<std::size_t>(a) + (li - 1 == a ? 1 : 0);
+    const double* wx = weight_.data() + row[0] * static_cast<std::size_t>(slot_);
+    const double* wy = weight_.data() + row[1] * static_cast<std::size_t>(slot_);
+    const double* wz = weight_.data() + row[2] * static_cast<std::size_t>(slot_);
+    const int x0 = first_[row[0]], y0 = first_[row[1]], z0 = first_[row[2]];
+    const int nx = count_[row[0]], ny = count_[row[1]], nz = count_[row[2]];
     const std::array<int, 3>& n = dims_[static_cast<std::size_t>(li)];
-    for (std::size_t z = lo[2]; z < hi[2]; ++z) {
-      if (index_[z] < z_begin || index_[z] >= z_end) continue;
-      const double wz = weight_[z];
-      for (std::size_t y = lo[1]; y < hi[1]; ++y) {
-        const double wy = weight_[y];
-        const auto row = static_cast<std::size_t>((index_[z] * n[1] + index_[y]) * n[0]);
-        for (std::size_t x = lo[0]; x < hi[0]; ++x)
-          f(row + static_cast<std::size_t>(index_[x]), weight_[x] * wy * wz);
+    for (int k = std::max(0, z_begin - z0); k < nz && z0 + k < z_end; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double w_y = wy[j];
+        const auto base = static_cast<std::size_t>(((z0 + k) * n[1] + y0 + j) * n[0] + x0);
+        for (int i = 0; i < nx; ++i) f(base + static_cast<std::size_t>(i), wx[i] * w_y * wz[k]);
       }
-    }
   }
   // The first node plane of particle p's stencil along z on lattice l, and one past its last.
   std::pair<int, int> planes(Lattice l, std::size_t p) const {
     const std::size_t r = 6 * p + 4 + (l == Lattice::kFacesZ ? 1 : 0);
-    if (start_[r] == start_[r + 1]) return {0, 0};
-    return {index_[start_[r]], index_[start_[r + 1] - 1] + 1};
+    return {first_[r], first_[r] + count_[r]};
   }
   std::array<std::array<int, 3>, 4> dims_{};  // node counts of each lattice
-  // Particle p's weights along axis a for cells (k = 0) or faces (k = 1) are entries
-  // start_[6p + 2a + k] .. start_[6p + 2a + k + 1] of index_ and weight_.
-  std::vector<std::size_t> start_;
-  std::vector<int> index_;
+  // Particle p's weights along axis a for cells (k = 0) or faces (k = 1) form row
+  // r = 6p + 2a + k: count_[r] weights from weight_[r slot_] on the nodes first_[r], first_[r] + 1,
+  // ...
+  int slot_ = 0;
+  std::vector<int> first_, count_;
   std::vector<double> weight_;
   mutable std::vector<int> plane_bounds_;  // scratch of distribute_all()
 };
@@ -135,7 +134,6 @@ class Mapping {
   std::array<int, 3> nodes(Lattice l) const;
   void stencil(Vec3 x, double d_p, Lattice l, Stencil& out) const;
   // Every particle's stencils on all four lattices (cells, faces x, y, z).
-  // Keeps work buffers between calls: not for concurrent use from several threads.
   void stencils(const std::vector<Vec3>& x, const std::vector<double>& d_p,
                 ParticleStencils& out) const;
 
@@ -158,9 +156,9 @@ class Mapping {
   void profile_weights(Cdf cdf, int axis, double x, double d_p, bool faces, Emit&& emit) const;
   void weights_1d(int axis, double x, double d_p, bool faces,
                   std::vector<std::pair<int, double>>& out) const;
+  int slot_width(double d_max) const;
   KernelSpec kernel_;
   GridGeometry grid_;
-  mutable std::vector<ParticleStencils> blocks_;  // per thread, for stencils()
 };
 
 }  // namespace sfb::dpm
