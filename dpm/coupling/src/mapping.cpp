@@ -110,9 +110,18 @@ void Mapping::profile_weights(Cdf cdf_of, int axis, double x, double d_p, bool f
     if (xc - r < 0) centres[images++] = -xc;
     if (xc + r > len) centres[images++] = 2 * len - xc;
   }
+  // The profile's mass between u and v. A node's upper bound is the next node's lower one (the
+  // same bits: integers and halves times h), so the images' cdf there is kept for it: one cdf
+  // per bound, not two.
+  double cdf_upper[8] = {}, upper_at = NAN;
   auto mass = [&](double u, double v) {
     double m = 0;
-    for (int c = 0; c < images; ++c) m += cdf(v - centres[c]) - cdf(u - centres[c]);
+    for (int c = 0; c < images; ++c) {
+      const double lower = u == upper_at ? cdf_upper[c] : cdf(u - centres[c]);
+      cdf_upper[c] = cdf(v - centres[c]);
+      m += cdf_upper[c] - lower;
+    }
+    upper_at = v;
     if (images > 0) return m;
     const int kmin = static_cast<int>(std::floor((-r - xc) / (2 * len))) - 1;
     const int kmax = static_cast<int>(std::ceil((len + r + xc) / (2 * len))) + 1;
