@@ -21,9 +21,10 @@ GasCoupling::GasCoupling(const Mapping& mapping, const StaggeredGrid& grid, Drag
       throw RuntimeError("GasCoupling: the mapping and the gas use different grids");
 }
 
-std::vector<double> GasCoupling::interior(int axis, const std::vector<double>& faces) const {
+void GasCoupling::interior(int axis, const std::vector<double>& faces,
+                           std::vector<double>& out) const {
   const std::array<int, 3> n = mapping_.nodes(faces_of(axis));
-  std::vector<double> out(static_cast<std::size_t>(std::max(0, n[0] * n[1] * n[2])));
+  out.resize(static_cast<std::size_t>(std::max(0, n[0] * n[1] * n[2])));
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
@@ -31,11 +32,11 @@ std::vector<double> GasCoupling::interior(int axis, const std::vector<double>& f
         f[static_cast<std::size_t>(axis)] += 1;  // interior face m is the gas's face m + 1
         out[static_cast<std::size_t>((k * n[1] + j) * n[0] + i)] = faces[grid_.face(axis, f)];
       }
-  return out;
 }
 
-std::vector<double> GasCoupling::faces(int axis, const std::vector<double>& interior) const {
-  std::vector<double> out(grid_.faces(axis), 0.0);
+void GasCoupling::faces(int axis, const std::vector<double>& interior,
+                        std::vector<double>& out) const {
+  out.assign(grid_.faces(axis), 0.0);
   const std::array<int, 3> n = mapping_.nodes(faces_of(axis));
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
@@ -44,7 +45,6 @@ std::vector<double> GasCoupling::faces(int axis, const std::vector<double>& inte
         f[static_cast<std::size_t>(axis)] += 1;
         out[grid_.face(axis, f)] = interior[static_cast<std::size_t>((k * n[1] + j) * n[0] + i)];
       }
-  return out;
 }
 
 CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
@@ -57,24 +57,22 @@ CouplingResult GasCoupling::map(const ParticleState& p, const GasState& gas,
 void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& sources,
                       CouplingResult& r) const {
   const std::size_t np = p.size();
-  std::vector<Vec3> x(np);
-  std::vector<double> d(np);
-  for (std::size_t i = 0; i < np; ++i) {
-    x[i] = p.position[i];
-    d[i] = 2 * p.radius[i];
-  }
+  CouplingResult::Work& w = r.work;
+  std::vector<double>& d = w.diameter;
+  d.resize(np);
+  for (std::size_t i = 0; i < np; ++i) d[i] = 2 * p.radius[i];
   r.total = {};
   // One stencil per particle and lattice, used for every quantity below and in forces().
-  mapping_.stencils(x, d, r.stencils);
+  mapping_.stencils(p.position, d, r.stencils);
   const ParticleStencils& st = r.stencils;
   constexpr Lattice kCells = Lattice::kCells;
 
   // Porosity (3.48).
   std::vector<double>& eps = sources.porosity;
   eps.assign(grid_.cells(), 0.0);
-  std::vector<double> volume(np);
-  for (std::size_t i = 0; i < np; ++i) volume[i] = M_PI / 6 * d[i] * d[i] * d[i];
-  st.distribute_all<1>(kCells, {eps.data()}, volume);
+  w.volume.resize(np);
+  for (std::size_t i = 0; i < np; ++i) w.volume[i] = M_PI / 6 * d[i] * d[i] * d[i];
+  st.distribute_all<1>(kCells, {eps.data()}, w.volume);
   const double v_cell = grid_.cell_volume();
   for (std::size_t c = 0; c < eps.size(); ++c) {
     eps[c] = 1 - eps[c] / v_cell;
@@ -83,10 +81,10 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
                          std::to_string(c) +
                          ": the particles overfill it (use a larger cube ratio)");
   }
-  std::array<std::vector<double>, 3> u, beta, beta_v;
+  std::array<std::vector<double>, 3>&u = w.u, &beta = w.beta, &beta_v = w.beta_v;
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
-    u[A] = interior(a, gas.velocity[A]);
+    interior(a, gas.velocity[A], u[A]);
     beta[A].assign(u[A].size(), 0.0);
     beta_v[A].assign(u[A].size(), 0.0);
   }
@@ -95,7 +93,7 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   r.reynolds.resize(np);
   // The drag coefficient of each particle from its own stencils, then the reaction distributed
   // (both in parallel; the sums do not depend on the threads: distribute_all).
-  std::array<std::vector<double>, 3> reaction;  // per axis and particle: beta V, beta V v_p
+  std::array<std::vector<double>, 3>& reaction = w.reaction;
   for (std::vector<double>& r_a : reaction) r_a.resize(2 * np);
   const auto n = static_cast<long>(np);
 #pragma omp parallel for schedule(static) if (np >= kParallelParticles)
@@ -133,8 +131,8 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   // Back onto the gas's face arrays (boundary faces: no drag, their velocity is prescribed).
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
-    sources.drag_coefficient[A] = faces(a, beta[A]);
-    sources.drag_source[A] = faces(a, beta_v[A]);
+    faces(a, beta[A], sources.drag_coefficient[A]);
+    faces(a, beta_v[A], sources.drag_source[A]);
   }
 }
 
@@ -147,7 +145,7 @@ GasForces GasCoupling::forces(const ParticleState& p, const GasState& gas,
   std::array<std::vector<double>, 3> u, grad;
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
-    u[A] = interior(a, gas.velocity[A]);
+    interior(a, gas.velocity[A], u[A]);
     const std::array<int, 3> n = mapping_.nodes(faces_of(a));
     grad[A].resize(u[A].size());
     for (int k = 0; k < n[2]; ++k)

@@ -5,6 +5,7 @@
 // through one mapping kernel. Because the particle's gas velocity is interpolated with the same
 // weights that distribute its reaction, the force the gas loses is the force the particles
 // gain, to round-off.
+#include <array>
 #include <vector>
 
 #include "sfb/dpm/drag.hpp"
@@ -22,6 +23,13 @@ struct CouplingResult {
   std::vector<double> reynolds;     // Re_p of each particle (3.9)
   // The particles' stencils on the cells and the three face lattices, for forces().
   ParticleStencils stencils;
+  // map()'s work arrays, kept between flow steps (no allocation, no fresh pages per step).
+  struct Work {
+    std::vector<double> diameter, volume;
+    // Per axis, on the interior faces: the gas velocity, beta, beta v_p; per particle: its
+    // beta V and beta V v_p to distribute.
+    std::array<std::vector<double>, 3> u, beta, beta_v, reaction;
+  } work;
 };
 
 // The gas forces on each particle over a flow step (3.13): drag and -V grad p.
@@ -48,9 +56,10 @@ class GasCoupling {
   GasForces forces(const ParticleState& p, const GasState& gas, const CouplingResult& mapped) const;
 
  private:
-  // A gas face array (n + 1 along its axis) as the mapping's interior faces (n - 1), and back.
-  std::vector<double> interior(int axis, const std::vector<double>& faces) const;
-  std::vector<double> faces(int axis, const std::vector<double>& interior) const;
+  // A gas face array (n + 1 along its axis) as the mapping's interior faces (n - 1), and back
+  // (boundary faces 0).
+  void interior(int axis, const std::vector<double>& faces, std::vector<double>& out) const;
+  void faces(int axis, const std::vector<double>& interior, std::vector<double>& out) const;
   const Mapping& mapping_;
   const StaggeredGrid& grid_;
   DragLaw drag_;
