@@ -11,6 +11,7 @@
 // particle crosses a cell face. Folding at walls (Fig. 3.4) is the method of images: the part
 // of a profile beyond a wall is mirrored back, so the weights over the nodes always sum to one,
 // whatever the cell size, and the order of folding at a corner does not matter.
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <string>
@@ -117,12 +118,12 @@ class ParticleStencils {
   }
   std::array<std::array<int, 3>, 4> dims_{};  // node counts of each lattice
   // Particle p's weights along axis a for cells (k = 0) or faces (k = 1) form row
-  // r = 6p + 2a + k: count_[r] weights from weight_[r slot_] on the nodes first_[r], first_[r] + 1,
-  // ...
+  // r = 6p + 2a + k: count_[r] weights, stored from weight_[r slot_] on, for the consecutive
+  // nodes from first_[r] on.
   int slot_ = 0;
   std::vector<int> first_, count_;
   std::vector<double> weight_;
-  mutable std::vector<int> plane_bounds_;  // scratch of distribute_all()
+  mutable std::vector<int> plane_bounds_;  // scratch of distribute_all(): one call at a time
 };
 
 class Mapping {
