@@ -105,9 +105,30 @@ TEST(GasSources, CheckNamesTheBadEntry) {
   } catch (const sfb::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("porosity of cell (2, 0, 1)"), std::string::npos);
   }
-  s = GasSources::empty(g);
-  s.drag_coefficient[2][3] = -1;
-  EXPECT_THROW(s.check(g), sfb::InputError);
+  // Each bad value (a NaN, an infinity, out of range) is named with its array and face.
+  auto message = [&](const GasSources& bad) {
+    try {
+      bad.check(g);
+    } catch (const sfb::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (double bad : {-1.0, double(NAN), double(INFINITY)}) {
+    s = GasSources::empty(g);
+    s.drag_coefficient[2][3] = bad;
+    EXPECT_NE(message(s).find("drag_coefficient[z] at face 3"), std::string::npos) << bad;
+  }
+  for (double bad : {double(NAN), -double(INFINITY)}) {
+    s = GasSources::empty(g);
+    s.drag_source[0][7] = bad;
+    EXPECT_NE(message(s).find("drag_source[x] at face 7"), std::string::npos) << bad;
+  }
+  for (double bad : {double(NAN), 1.5, -0.0}) {
+    s = GasSources::empty(g);
+    s.porosity.back() = bad;
+    EXPECT_NE(message(s).find("porosity of cell (2, 0, 3)"), std::string::npos) << bad;
+  }
   s = GasSources::empty(g);
   s.drag_source[0].pop_back();
   EXPECT_THROW(s.check(g), sfb::InputError);
