@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel_threshold.hpp"
+
 namespace sfb::dpm {
 
 void NeighborList::sort_by_cell(ParticleState& p, const BoxWalls& box,
@@ -80,7 +82,7 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
     }
   };
   row_start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= 4096)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= detail::kSoftSphereParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
     visit(i, [&](std::int32_t) { ++count; });
@@ -92,7 +94,7 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
   class_.resize(pairs);
   sqrt_m_ab_.resize(pairs);
   history_.assign(pairs, {});
-#pragma omp parallel for schedule(dynamic, 256) if (n >= 4096)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= detail::kSoftSphereParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = static_cast<std::size_t>(row_start_[i]);
     visit(i, [&](std::int32_t j) {
@@ -112,7 +114,7 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
 // from the lower slot to the higher: find it and flip the sign if the orientation changed.
 void NeighborList::carry_history(const std::vector<std::int32_t>& order) {
   if (old_row_start_.size() != order.size() + 1) return;
-#pragma omp parallel for schedule(dynamic, 256) if (order.size() >= 4096)
+#pragma omp parallel for schedule(dynamic, 256) if (order.size() >= detail::kSoftSphereParallelMin)
   for (std::size_t i = 0; i < order.size(); ++i) {
     for (auto k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const std::int32_t oi = order[i], oj = order[static_cast<std::size_t>(neighbor_[k])];

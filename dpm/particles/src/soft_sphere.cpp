@@ -7,15 +7,13 @@
 #include <memory>
 
 #include "contact_batch.hpp"
+#include "parallel_threshold.hpp"
 #include "sfb/core/error.hpp"
 #include "sfb/dpm/touching_pairs.hpp"
 #include "verlet_pass.hpp"
 
 namespace sfb::dpm {
 namespace {
-
-// Fewer particles than this run on one thread: a parallel region would cost more than it saves.
-constexpr std::size_t kParallelThreshold = 4096;
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -130,7 +128,7 @@ double SoftSphereSolver::kick_and_drift(double dt, double closing_kick) {
   double max_d2 = 0;
   bool outside = false;
   // clang-format off
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(|| : outside) if (n >= kParallelThreshold)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(|| : outside) if (n >= detail::kSoftSphereParallelMin)
   // clang-format on
   for (std::size_t k = 0; k < blocks; ++k) {
     const DriftResult r = kick_and_drift_range(arrays, k * kBlock, std::min(n, (k + 1) * kBlock),
@@ -201,7 +199,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   slab_worst_.assign(ranges, {});
   slab_contacts_.assign(ranges, 0);
 
-#pragma omp parallel if (n >= kParallelThreshold)
+#pragma omp parallel if (n >= detail::kSoftSphereParallelMin)
   {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {

@@ -51,8 +51,11 @@ struct Stencil {
 };
 
 // Fewer particles than this are mapped on one thread: below it OpenMP's start-up and
-// barriers cost more than they save.
-inline constexpr std::size_t kParallelParticles = 4096;
+// barriers (~1 us a region on this 2-core machine) cost more than they save. Mapping a
+// particle costs ~0.4 us, so 512 of them are ~0.2 ms of work; the demo's 3,000 beads and the
+// 600 of scenes/small_spout.toml map 25-35 % faster on two threads than on one (the soft
+// spheres' own threshold, kSoftSphereParallelMin, is higher).
+inline constexpr std::size_t kParallelParticles = 512;
 
 // The stencils of many particles on all four lattices, kept as each particle's 1-D kernel
 // weights per axis for cells and for faces: the stencil on a lattice is their tensor product
