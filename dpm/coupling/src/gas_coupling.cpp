@@ -112,8 +112,7 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
     }
     const Vec3 slip = uf - p.velocity[i];
     in.slip = norm(slip);
-    const double volume = M_PI / 6 * d[i] * d[i] * d[i];
-    r.coefficient[i] = volume * drag_(in);  // V beta / eps_p, kg s-1
+    r.coefficient[i] = w.volume[i] * drag_(in);  // V beta / eps_p, kg s-1
     r.reynolds[i] = particle_reynolds(in);
     r.drag[i] = r.coefficient[i] * slip;
     const double c = r.coefficient[i];

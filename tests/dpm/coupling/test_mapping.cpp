@@ -187,6 +187,9 @@ TEST(Mapping, WholeSetFormsGiveTheBitsOfOneParticleAtATime) {
       st.distribute(lattice, a, p, values[2 * p]);
       st.distribute(lattice, b, p, values[2 * p + 1]);
     }
+#ifdef _OPENMP
+    const int threads_before = omp_get_max_threads();
+#endif
     for (int threads : {1, 2, 3}) {
 #ifdef _OPENMP
       omp_set_num_threads(threads);
@@ -196,6 +199,9 @@ TEST(Mapping, WholeSetFormsGiveTheBitsOfOneParticleAtATime) {
       ASSERT_EQ(0, std::memcmp(a.data(), a2.data(), nodes * sizeof(double))) << l << threads;
       ASSERT_EQ(0, std::memcmp(b.data(), b2.data(), nodes * sizeof(double))) << l << threads;
     }
+#ifdef _OPENMP
+    omp_set_num_threads(threads_before);  // the later tests run as configured
+#endif
     for (std::size_t p = 0; p < np; p += 7) {
       const auto both = st.interpolate<2>(lattice, {a.data(), b.data()}, p);
       ASSERT_EQ(std::bit_cast<std::uint64_t>(both[0]),
