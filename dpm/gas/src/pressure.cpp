@@ -78,8 +78,24 @@ int GasSolver::Impl::solve_pressure(int corrector, double scale) {
   if (corrector < opt.correctors)                     // only feeds the next corrector
     tolerance = std::max(tolerance, opt.corrector_reduction * pressure_rhs.lpNorm<1>());
   pressure_correction.setZero();
-  const detail::SolveStats st = pressure_solver->solve(pressure_rhs, pressure_correction, tolerance,
-                                                       opt.pressure_max_iterations);
+  detail::SolveStats st = pressure_solver->solve(pressure_rhs, pressure_correction, tolerance,
+                                                 opt.pressure_max_iterations);
+  int kept_iterations = 0;
+  if (!(st.converged && pressure_correction.allFinite()) && s.preconditioner_age > 0) {
+    // A kept preconditioner failed (the matrix changed much): once more with a fresh one.
+    prepare_preconditioner();
+    pressure_correction.setZero();
+    kept_iterations = st.iterations;
+    st = pressure_solver->solve(pressure_rhs, pressure_correction, tolerance,
+                                opt.pressure_max_iterations);
+  }
+  if (corrector == 1) {  // a kept preconditioner that has lost its edge is prepared anew
+    if (s.preconditioner_age == 0)
+      s.preconditioner_iterations = st.iterations;
+    else if (st.iterations > s.preconditioner_iterations + kStaleIterations)
+      s.preconditioner_age = opt.preconditioner_reuse;  // prepared for the next corrector
+  }
+  st.iterations += kept_iterations;
   if (!st.converged || !pressure_correction.allFinite()) {
     const Eigen::VectorXd r = pressure_rhs - pressure.A * pressure_correction;
     Eigen::Index worst = 0;
@@ -93,6 +109,31 @@ int GasSolver::Impl::solve_pressure(int corrector, double scale) {
   }
   close_global_balance();
   return st.iterations;
+}
+
+// Anew when there is none, when it has served preconditioner_reuse steps, or when the first
+// corrector found it stale (then for the step's later correctors already).
+void GasSolver::Impl::ready_preconditioner(int corrector) {
+  const bool fresh = corrector == 1 ? s.preconditioner_matrix.empty() ||
+                                          s.preconditioner_age + 1 >= opt.preconditioner_reuse
+                                    : s.preconditioner_age >= opt.preconditioner_reuse;
+  if (fresh) {
+    prepare_preconditioner();
+    return;
+  }
+  if (corrector == 1) ++s.preconditioner_age;
+  pressure_solver->update(pressure);
+}
+
+// Prepared from the matrix's current values, which are kept (when it may serve later steps)
+// so that a restart can prepare the same one.
+void GasSolver::Impl::prepare_preconditioner() {
+  pressure_solver->prepare(pressure);
+  s.preconditioner_age = 0;
+  if (opt.preconditioner_reuse > 1) {
+    const double* v = pressure.values();
+    s.preconditioner_matrix.assign(v, v + pressure.A.nonZeros());
+  }
 }
 
 // The cells' residuals r = b - A p' sum to the step's global mass error. A uniform shift dp of

@@ -33,6 +33,7 @@ void check_options(const GasSolverOptions& o, const GasProperties& gas) {
     bad("corrector_reduction", "a fraction in (0, 1]");
   if (!(o.momentum_tolerance > 0)) bad("momentum_tolerance", "a tolerance > 0");
   if (o.pressure_max_iterations < 1) bad("pressure_max_iterations", "at least 1");
+  if (o.preconditioner_reuse < 1) bad("preconditioner_reuse", "at least 1 flow step");
   if (o.momentum_max_iterations < 1) bad("momentum_max_iterations", "at least 1");
   if (!(o.max_velocity > 0)) bad("max_velocity", "a speed > 0 m s-1");
   for (double g : o.gravity)
@@ -313,6 +314,8 @@ void GasSolver::reset(const GasSources& sources) {
   Impl& m = *impl_;
   sources.check(m.grid);
   m.s.pressure.assign(m.grid.cells(), 0.0);
+  m.s.preconditioner_matrix.clear();  // prepared at the first step
+  m.s.preconditioner_age = 0;
   m.s.density.assign(m.grid.cells(), 0.0);
   m.s.porosity = sources.porosity;
   m.hydrostatic_rest();
@@ -345,9 +348,20 @@ void GasSolver::restore(const GasState& state, double time, std::int64_t steps) 
     fits =
         fits && state.velocity[a].size() == g.faces(a) && state.mass_flux[a].size() == g.faces(a);
   if (!fits) throw InputError("", "gas state", "arrays sized for this grid");
+  const std::size_t nnz = static_cast<std::size_t>(m.pressure.A.nonZeros());
+  if (!state.preconditioner_matrix.empty() && state.preconditioner_matrix.size() != nnz)
+    throw InputError("", "gas state: preconditioner_matrix",
+                     std::to_string(nnz) + " values (this grid's pressure matrix)");
   m.s = state;
   m.time = time;
   m.steps = steps;
+  // The kept preconditioner, prepared again from the matrix it was prepared from: the same
+  // bits as the run that wrote the state (the next step rewrites the matrix's values).
+  if (!m.s.preconditioner_matrix.empty()) {
+    std::copy(m.s.preconditioner_matrix.begin(), m.s.preconditioner_matrix.end(),
+              m.pressure.values());
+    m.pressure_solver->prepare(m.pressure);
+  }
   m.porosity_old = m.s.porosity;
   m.mass_old.resize(g.cells());
   for (std::size_t c = 0; c < g.cells(); ++c) m.mass_old[c] = m.s.porosity[c] * m.s.density[c];
@@ -396,10 +410,7 @@ StepReport GasSolver::step(const GasSources& sources) {
     const double scale = m.assemble_pressure();
     rep.timings.pressure_assembly += seconds_since(t0);
     t0 = Clock::now();
-    if (corrector == 1)
-      m.pressure_solver->prepare(m.pressure);
-    else
-      m.pressure_solver->update(m.pressure);
+    m.ready_preconditioner(corrector);
     rep.pressure_iterations.push_back(m.solve_pressure(corrector, scale));
     rep.timings.pressure_solve += seconds_since(t0);
     t0 = Clock::now();

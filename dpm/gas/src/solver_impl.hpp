@@ -69,6 +69,10 @@ struct GasSolver::Impl {
   Eigen::VectorXd pressure_rhs, pressure_correction;
   std::vector<double> pressure_row_sum;  // sum over each row of the pressure matrix
   std::unique_ptr<detail::PressureLinearSolver> pressure_solver;
+  // The corrector's preconditioner: kept (from an earlier step or corrector) or prepared anew
+  // (GasSolverOptions::preconditioner_reuse; its memory is in s).
+  void ready_preconditioner(int corrector);
+  void prepare_preconditioner();
 
   // Porosity of a cell index clamped into the grid (ghosts copy their neighbour).
   Int3 clamp_cell(Int3 c) const {

@@ -75,11 +75,26 @@ void write_gas(const Group& g, const GasSolver& gas) {
   gas_arrays([&](const std::string& name, auto& v) { put(g, name, v); }, s);
   schema::write_scalar(g, "time", gas.time(), "s");
   schema::write_scalar<std::int64_t>(g, "steps", gas.steps(), "1");
+  // The pressure solver's memory (GasState), when it keeps a preconditioner.
+  if (!s.preconditioner_matrix.empty()) {
+    put(g, "preconditioner_matrix", s.preconditioner_matrix);
+    schema::write_vector<std::int64_t>(g, "preconditioner_age_iterations",
+                                       {s.preconditioner_age, s.preconditioner_iterations}, "1");
+  }
 }
 
 void read_gas(const Group& g, GasSolver& gas) {
   GasState s;
   gas_arrays([&](const std::string& name, auto& v) { get(g, name, v); }, s);
+  if (g.has_dataset("preconditioner_matrix")) {
+    get(g, "preconditioner_matrix", s.preconditioner_matrix);
+    const std::vector<std::int64_t> a =
+        g.dataset("preconditioner_age_iterations").read<std::int64_t>();
+    if (a.size() != 2)
+      throw InputError(g.file(), g.path() + "/preconditioner_age_iterations", "2 values");
+    s.preconditioner_age = a[0];
+    s.preconditioner_iterations = a[1];
+  }
   gas.restore(s, g.dataset("time").read<double>().at(0),
               g.dataset("steps").read<std::int64_t>().at(0));
 }

@@ -53,6 +53,7 @@ GasSolverOptions scene_options(const Scene& s) {
   o.correctors = s.gas_spec->correctors;
   o.pressure_tolerance = s.gas_spec->pressure_tolerance;
   o.pressure_solver = parse_pressure_solver(s.gas_spec->pressure_solver);
+  o.preconditioner_reuse = s.gas_spec->preconditioner_reuse;
   return o;
 }
 
@@ -132,11 +133,11 @@ std::string GasPhase::describe() const {
   std::snprintf(buf, sizeof buf,
                 "gas: %d x %d x %d cells of %.4g x %.4g x %.4g m, %zu inflow sections, drag %s, "
                 "kernel %s (a = %g), pressure probe at (%.4g, %.4g, %.4g) m, %g Hz; %d "
-                "corrector(s), pressure tolerance %g, %s",
+                "corrector(s), pressure tolerance %g, %s (preconditioner kept up to %d steps)",
                 g.n(0), g.n(1), g.n(2), g.h(0), g.h(1), g.h(2), s.inflow.size(), s.drag.c_str(),
                 s.kernel.c_str(), s.cube_ratio, s.probe.x, s.probe.y, s.probe.z,
                 probes_.sample_rate(), s.correctors, s.pressure_tolerance,
-                s.pressure_solver.c_str());
+                s.pressure_solver.c_str(), s.preconditioner_reuse);
   return buf;
 }
 

@@ -84,6 +84,8 @@ void read_gas(const Reader& top, Scene& s) {
   g.pressure_tolerance =
       r.number("pressure_tolerance", g.pressure_tolerance, Range::closed(1e-14, 1e-3));
   g.pressure_solver = r.choice("pressure_solver", pressure_solver_names(), g.pressure_solver);
+  g.preconditioner_reuse = static_cast<int>(
+      r.integer("preconditioner_reuse", g.preconditioner_reuse, Range::closed(1, 1000)));
   g.probe = {s.size.x / 2, s.size.y / 2, 0.01};
   if (r.has("probe")) g.probe = vec3(r, "probe", D::kLength);
   for (int a = 0; a < 3; ++a)

@@ -56,7 +56,10 @@ Bed packed_bed(bool compressible) {
     update_beta(gas, air, src);
     const GasState before = gas.state();
     gas.step(src);
-    if (n > 10 && test::max_change(before, gas.state()) < 1e-10) steady = n;
+    // Steady to the solver's tolerance: a pressure solve to 1e-8 of the throughflow with a
+    // kept preconditioner (GasSolverOptions::preconditioner_reuse) leaves the incompressible
+    // bed's velocities changing by ~2e-9 m/s a step.
+    if (n > 10 && test::max_change(before, gas.state()) < 1e-8 * kU) steady = n;
   }
   EXPECT_GT(steady, 0) << "no steady state";
 

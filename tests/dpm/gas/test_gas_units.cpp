@@ -238,3 +238,72 @@ TEST(GasSolver, SameResultWithOneAndTwoThreads) {
   omp_set_num_threads(before);
 }
 #endif
+
+// A restart from a state taken while the preconditioner is kept from an earlier step
+// (GasSolverOptions::preconditioner_reuse) prepares it again from the matrix in the state:
+// the same bits as the run that was not interrupted, with every pressure solver.
+TEST(GasSolver, RestartWithAKeptPreconditionerIsBitForBit) {
+  const StaggeredGrid grid({15, 1, 30}, {0.01, 0.015, 0.01});
+  const GasSources src = GasSources::empty(grid);
+  for (const PressureSolverKind kind :
+       {PressureSolverKind::cg_band_cholesky, PressureSolverKind::cg_multigrid,
+        PressureSolverKind::cg_incomplete_cholesky}) {
+    SCOPED_TRACE(pressure_solver_name(kind));
+    GasSolverOptions opt;
+    opt.pressure_solver = kind;
+    auto solver = [&] {
+      return GasSolver(grid, test::spout_bed(65, 1.5, grid.extent(1), true), test::air(true), opt);
+    };
+    GasSolver whole = solver();
+    for (int n = 0; n < 23; ++n) whole.step(src);
+
+    GasSolver first = solver();
+    for (int n = 0; n < 13; ++n) first.step(src);
+    const GasState cut = first.state();
+    ASSERT_FALSE(cut.preconditioner_matrix.empty());
+    EXPECT_GT(cut.preconditioner_age, 0);  // kept from an earlier step
+    GasSolver second = solver();
+    second.restore(cut, first.time(), first.steps());
+    for (int n = 0; n < 10; ++n) second.step(src);
+
+    EXPECT_EQ(whole.state().pressure, second.state().pressure);
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(whole.state().velocity[a], second.state().velocity[a]);
+  }
+}
+
+// A kept preconditioner that fails on a matrix changed beyond it (a bed of beta = 1e7 and
+// porosity 0.35 appearing in one step, with few iterations allowed) is prepared anew and the
+// solve repeated: the step converges, and its later corrector and the next step use the fresh
+// one. Both meet the tolerance: the pressures agree with those of a preconditioner prepared
+// every step to 1e-8 (4e-9 seen).
+TEST(GasSolver, AKeptPreconditionerThatFailsIsPreparedAnew) {
+  const StaggeredGrid grid({15, 1, 30}, {0.01, 0.015, 0.01});
+  GasSources bed = GasSources::empty(grid);
+  std::vector<double> beta(grid.cells(), 0.0);
+  for (std::size_t c = 0; c < grid.cells(); ++c)
+    if (grid.cell_coords(c)[2] >= 5 && grid.cell_coords(c)[2] < 10) {
+      bed.porosity[c] = 0.35;
+      beta[c] = 1e7;
+    }
+  bed.drag_coefficient = GasSources::cells_to_faces(grid, beta);
+  auto run = [&](int reuse) {
+    GasSolverOptions opt;
+    opt.pressure_solver = PressureSolverKind::cg_band_cholesky;
+    opt.pressure_max_iterations = 5;
+    opt.preconditioner_reuse = reuse;
+    GasSolver gas(grid, test::spout_bed(30, 1.5, grid.extent(1), true), test::air(true), opt);
+    const GasSources empty = GasSources::empty(grid);
+    for (int n = 0; n < 4; ++n) gas.step(empty);
+    const StepReport changed = gas.step(bed);
+    EXPECT_EQ(gas.state().preconditioner_age, 0) << "reuse " << reuse;
+    gas.step(bed);
+    return std::make_pair(changed, gas.state());
+  };
+  const auto [kept, kept_state] = run(8);
+  const auto [fresh, fresh_state] = run(1);
+  EXPECT_GT(kept.pressure_iterations[0], 3);  // the failed solve's and the repeated one's
+  EXPECT_EQ(fresh.pressure_iterations[0], 1);
+  for (std::size_t c = 0; c < grid.cells(); ++c)
+    ASSERT_NEAR(kept_state.pressure[c], fresh_state.pressure[c], 1e-8 * fresh_state.pressure[c])
+        << "cell " << c;
+}

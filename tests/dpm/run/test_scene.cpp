@@ -142,6 +142,9 @@ TEST(Scene, RefusesGasKeysWithTheFix) {
   EXPECT_NE(loose.find("pressure_tolerance"), std::string::npos) << loose;
   const std::string lu = error_of(replace(spout, "[gas]\n", "[gas]\npressure_solver = \"lu\"\n"));
   EXPECT_NE(lu.find("cg_band_cholesky"), std::string::npos) << lu;
+  const std::string never =
+      error_of(replace(spout, "[gas]\n", "[gas]\npreconditioner_reuse = 0\n"));
+  EXPECT_NE(never.find("preconditioner_reuse"), std::string::npos) << never;
 }
 
 // The flow solver's choices reach the solver; by default its own defaults.
@@ -153,14 +156,16 @@ TEST(Scene, GasSolverChoicesReachTheSolver) {
   EXPECT_EQ(plain.gas()->solver().options().correctors, defaults.correctors);
   EXPECT_EQ(plain.gas()->solver().options().pressure_tolerance, defaults.pressure_tolerance);
   EXPECT_EQ(plain.gas()->solver().options().pressure_solver, defaults.pressure_solver);
+  EXPECT_EQ(plain.gas()->solver().options().preconditioner_reuse, defaults.preconditioner_reuse);
   const Simulation chosen(
       parse_scene(replace(spout, "[gas]\n",
                           "[gas]\ncorrectors = 1\npressure_tolerance = 1e-6\npressure_solver = "
-                          "\"cg_multigrid\"\n"),
+                          "\"cg_multigrid\"\npreconditioner_reuse = 1\n"),
                   "spout.toml"));
   EXPECT_EQ(chosen.gas()->solver().options().correctors, 1);
   EXPECT_EQ(chosen.gas()->solver().options().pressure_tolerance, 1e-6);
   EXPECT_EQ(chosen.gas()->solver().options().pressure_solver, PressureSolverKind::cg_multigrid);
+  EXPECT_EQ(chosen.gas()->solver().options().preconditioner_reuse, 1);
 }
 
 TEST(Scene, DropletsWithoutGasOrTheirTableAreRefused) {

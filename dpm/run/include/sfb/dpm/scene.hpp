@@ -50,6 +50,7 @@ struct GasSpec {
   int correctors = 2;
   double pressure_tolerance = 1e-8;
   std::string pressure_solver = "automatic";
+  int preconditioner_reuse = 8;  // flow steps (GasSolverOptions::preconditioner_reuse)
 };
 
 struct OutputSpec {

@@ -45,6 +45,12 @@ struct GasSolverOptions {
   ConvectionScheme convection = ConvectionScheme::van_leer;
   int correctors = 2;  // pressure corrections per step (1: an incremental projection)
   PressureSolverKind pressure_solver = PressureSolverKind::automatic;
+  // A pressure preconditioner (band factor, multigrid hierarchy, ...) serves at most this many
+  // flow steps; it is prepared anew sooner when the first corrector's solve needs more than
+  // kStaleIterations iterations beyond what it needed right after the preparation, or when
+  // a solve with it fails (then that solve is repeated with a fresh one). CG always iterates
+  // on the step's own matrix, so this changes the cost, not the tolerance met. 1: every step.
+  int preconditioner_reuse = 8;
   // The pressure correction is converged when the sum over cells of |mass residual| is below
   // this fraction of the mass throughflow (kg s-1 in + out; the gas mass per step if none).
   // The global balance (inflow = outflow + d(mass)/dt) closes to round-off whatever this is:
@@ -90,7 +96,18 @@ struct GasState {
   std::vector<double> porosity;  // eps_f of the last step, per cell
   std::array<std::vector<double>, 3> velocity;
   std::array<std::vector<double>, 3> mass_flux;
+  // The pressure solver's memory, so that a restart continues bit for bit
+  // (GasSolverOptions::preconditioner_reuse): the matrix values its preconditioner was
+  // prepared from (empty: prepare at the next step), the steps it has served since, and the
+  // first corrector's iterations right after the preparation.
+  std::vector<double> preconditioner_matrix;
+  std::int64_t preconditioner_age = 0;
+  std::int64_t preconditioner_iterations = 0;
 };
+
+// More first-corrector iterations than a fresh preconditioner needed by this many mark it
+// stale (GasSolverOptions::preconditioner_reuse).
+inline constexpr int kStaleIterations = 2;
 
 class GasSolver {
  public:
