@@ -19,18 +19,6 @@ namespace sfb::dpm {
 double GasSolver::Impl::assemble_pressure() {
   const StaggeredGrid& g = grid;
   const double V = g.cell_volume(), dt = opt.time_step, psi = gas.compressibility();
-  for (int a = 0; a < 3; ++a) {
-    const double A = g.face_area(a);
-    const long nf = static_cast<long>(g.faces(a));
-    auto& F = s.mass_flux[a];
-    const auto& u = s.velocity[a];
-#pragma omp parallel for schedule(static) if (nf > kParallelMin)
-    for (long f = 0; f < nf; ++f) {
-      const double erho = eps_face[a][f] * rho_face[a][f];
-      F[f] = erho * u[f] * A;
-      coef[a][f] = is_unknown(face_kind[a][f]) ? erho * A * eps_face[a][f] * A / a_c[a][f] : 0.0;
-    }
-  }
   double* val = pressure.values();
   const Int3 n = g.counts();
   std::array<long, 3> fs0{1, n[0] + 1, static_cast<long>(n[0] + 1) * n[1]};
@@ -38,30 +26,49 @@ double GasSolver::Impl::assemble_pressure() {
   std::array<long, 3> fs2{1, n[0], static_cast<long>(n[0]) * n[1]};
   const std::array<std::array<long, 3>, 3> fs{fs0, fs1, fs2};  // face-array strides per axis
   const long nc = static_cast<long>(g.cells());
-#pragma omp parallel for schedule(static) if (nc > kParallelMin)
-  for (long k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const long c = i + static_cast<long>(n[0]) * (j + static_cast<long>(n[1]) * k);
-        const auto& sl = pressure.slot[c];
-        double diag = s.porosity[c] * psi * V / dt;
-        double residual = (s.porosity[c] * s.density[c] - mass_old[c]) * V / dt;
-        double row_sum = 0;  // of A: diag - the neighbours' couplings
-        for (int a = 0; a < 3; ++a) {
-          const long f = i + fs[a][1] * j + fs[a][2] * k;  // low face; high face f + fs[a][a]
-          const long fh = f + fs[a][a];
-          residual += s.mass_flux[a][fh] - s.mass_flux[a][f];
-          diag += coef[a][f] + coef[a][fh];
-          const int plo = sl[detail::neighbour_slot(a, -1)], phi = sl[detail::neighbour_slot(a, 1)];
-          if (plo >= 0) val[plo] = -coef[a][f];
-          if (phi >= 0) val[phi] = -coef[a][fh];
-          row_sum -= (plo >= 0 ? coef[a][f] : 0.0) + (phi >= 0 ? coef[a][fh] : 0.0);
-        }
-        row_sum += diag;
-        val[sl[0]] = diag;
-        pressure_row_sum[c] = row_sum;
-        pressure_rhs[c] = -residual;
+  // One parallel region: the faces' fluxes and couplings, then (after the barrier) the cells'
+  // rows from them.
+#pragma omp parallel if (nc > kParallelMin)
+  {
+    for (int a = 0; a < 3; ++a) {
+      const double A = g.face_area(a);
+      const long nf = static_cast<long>(g.faces(a));
+      auto& F = s.mass_flux[a];
+      const auto& u = s.velocity[a];
+#pragma omp for schedule(static) nowait
+      for (long f = 0; f < nf; ++f) {
+        const double erho = eps_face[a][f] * rho_face[a][f];
+        F[f] = erho * u[f] * A;
+        coef[a][f] = is_unknown(face_kind[a][f]) ? erho * A * eps_face[a][f] * A / a_c[a][f] : 0.0;
       }
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (long k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const long c = i + static_cast<long>(n[0]) * (j + static_cast<long>(n[1]) * k);
+          const auto& sl = pressure.slot[c];
+          double diag = s.porosity[c] * psi * V / dt;
+          double residual = (s.porosity[c] * s.density[c] - mass_old[c]) * V / dt;
+          double row_sum = 0;  // of A: diag - the neighbours' couplings
+          for (int a = 0; a < 3; ++a) {
+            const long f = i + fs[a][1] * j + fs[a][2] * k;  // low face; high face f + fs[a][a]
+            const long fh = f + fs[a][a];
+            residual += s.mass_flux[a][fh] - s.mass_flux[a][f];
+            diag += coef[a][f] + coef[a][fh];
+            const int plo = sl[detail::neighbour_slot(a, -1)],
+                      phi = sl[detail::neighbour_slot(a, 1)];
+            if (plo >= 0) val[plo] = -coef[a][f];
+            if (phi >= 0) val[phi] = -coef[a][fh];
+            row_sum -= (plo >= 0 ? coef[a][f] : 0.0) + (phi >= 0 ? coef[a][fh] : 0.0);
+          }
+          row_sum += diag;
+          val[sl[0]] = diag;
+          pressure_row_sum[c] = row_sum;
+          pressure_rhs[c] = -residual;
+        }
+  }
   // Tolerance scale: the mass throughflow, or the gas mass per step if nothing flows.
   double through = 0, mass = 0;
   for (std::size_t f = 0; f < g.faces(2); ++f) {
@@ -156,22 +163,24 @@ void GasSolver::Impl::apply_pressure_correction() {
   const StaggeredGrid& g = grid;
   const double psi = gas.compressibility();
   const long nc = static_cast<long>(g.cells());
-#pragma omp parallel for schedule(static) if (nc > kParallelMin)
-  for (long c = 0; c < nc; ++c) {
-    s.pressure[c] += pressure_correction[c];
-    if (gas.compressible) s.density[c] = psi * s.pressure[c];
-  }
-  for (int a = 0; a < 3; ++a) {
-    if (!has_unknowns[a]) continue;
-    const double A = g.face_area(a);
-    const double* pc = pressure_correction.data();
-    const long nf = static_cast<long>(g.faces(a));
-#pragma omp parallel if (nf > kParallelMin)
-    for_each_unknown_face(a, [&](long f, long lo, long hi) {
-      const double dp = (hi < 0 ? 0.0 : pc[hi]) - pc[lo];
-      s.velocity[a][f] -= eps_face[a][f] * A / a_c[a][f] * dp;
-      s.mass_flux[a][f] -= coef[a][f] * dp;
-    });
+  const double* pc = pressure_correction.data();
+  // One parallel region: the cells' and the faces' updates only read the correction.
+#pragma omp parallel if (nc > kParallelMin)
+  {
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < nc; ++c) {
+      s.pressure[c] += pc[c];
+      if (gas.compressible) s.density[c] = psi * s.pressure[c];
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (!has_unknowns[a]) continue;
+      const double A = g.face_area(a);
+      for_each_unknown_face(a, [&](long f, long lo, long hi) {
+        const double dp = (hi < 0 ? 0.0 : pc[hi]) - pc[lo];
+        s.velocity[a][f] -= eps_face[a][f] * A / a_c[a][f] * dp;
+        s.mass_flux[a][f] -= coef[a][f] * dp;
+      });
+    }
   }
 }
 

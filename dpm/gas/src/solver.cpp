@@ -200,12 +200,14 @@ void GasSolver::Impl::interpolate_to_faces() {
   const std::array<long, 3> cs{1, n[0], static_cast<long>(n[0]) * n[1]};
   const double* eps = s.porosity.data();
   const double* rho = s.density.data();
+  // One parallel region for the three axes (each region costs a few µs on two cores).
+#pragma omp parallel if (static_cast <long>(grid.cells()) > kParallelMin)
   for (int a = 0; a < 3; ++a) {
     const Int3 fd = grid.face_dims(a);
     const long rows = static_cast<long>(fd[1]) * fd[2];
     double* ef = eps_face[a].data();
     double* rf = rho_face[a].data();
-#pragma omp parallel for schedule(static) if (static_cast <long>(grid.faces(a)) > kParallelMin)
+#pragma omp for schedule(static) nowait
     for (long row = 0; row < rows; ++row) {
       const int j = static_cast<int>(row % fd[1]), k = static_cast<int>(row / fd[1]);
       const long f0 = row * fd[0];
@@ -377,9 +379,10 @@ StepReport GasSolver::step(const GasSources& sources) {
 
   // Old-time face values ((eps rho)^n), then the new porosity and boundary velocities.
   m.interpolate_to_faces();
+#pragma omp parallel if (static_cast <long>(g.cells()) > kParallelMin)
   for (int a = 0; a < 3; ++a) {
     const long nf = static_cast<long>(g.faces(a));
-#pragma omp parallel for schedule(static) if (nf > kParallelMin)
+#pragma omp for schedule(static) nowait
     for (long f = 0; f < nf; ++f) m.erho_face_old[a][f] = m.eps_face[a][f] * m.rho_face[a][f];
   }
   m.s.porosity = sources.porosity;
@@ -422,25 +425,30 @@ StepReport GasSolver::step(const GasSources& sources) {
   // The largest speed per axis and a look for trouble, in parallel; trouble is then found again
   // and named by check_state (max is exact, so the order of the faces does not matter).
   bool trouble = false;
+  double top[3] = {0, 0, 0};
   const long nc = static_cast<long>(g.cells());
   const double* p = m.s.pressure.data();
   const bool need_positive = m.gas.compressible;
-#pragma omp parallel for schedule(static) reduction(|| : trouble) if (nc > kParallelMin)
-  for (long c = 0; c < nc; ++c)
-    if (!std::isfinite(p[c]) || (need_positive && !(p[c] > 0))) trouble = true;
-  for (int a = 0; a < 3; ++a) {
-    const double* u = m.s.velocity[a].data();
-    const long nf = static_cast<long>(g.faces(a));
-    const double limit = m.opt.max_velocity;
-    double top = 0;
-#pragma omp parallel for reduction(max : top) reduction(|| : trouble) if (nf > kParallelMin)
-    for (long f = 0; f < nf; ++f) {
-      const double speed = std::abs(u[f]);
-      if (!std::isfinite(speed) || speed > limit) trouble = true;
-      top = std::max(top, speed);
+  const double limit = m.opt.max_velocity;
+#pragma omp parallel reduction(|| : trouble) reduction(max : top[:3]) if (nc > kParallelMin)
+  {
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < nc; ++c)
+      if (!std::isfinite(p[c]) || (need_positive && !(p[c] > 0))) trouble = true;
+    for (int a = 0; a < 3; ++a) {
+      const double* u = m.s.velocity[a].data();
+      const long nf = static_cast<long>(g.faces(a));
+#pragma omp for schedule(static) nowait
+      for (long f = 0; f < nf; ++f) {
+        const double speed = std::abs(u[f]);
+        if (!std::isfinite(speed) || speed > limit) trouble = true;
+        top[a] = std::max(top[a], speed);
+      }
     }
-    rep.max_speed = std::max(rep.max_speed, top);
-    rep.max_courant = std::max(rep.max_courant, top * dt / g.h(a));
+  }
+  for (int a = 0; a < 3; ++a) {
+    rep.max_speed = std::max(rep.max_speed, top[a]);
+    rep.max_courant = std::max(rep.max_courant, top[a] * dt / g.h(a));
   }
   if (trouble) m.check_state();  // throws
   // Mass balance of the step with the stored fluxes.
