@@ -48,32 +48,53 @@ int GasSolver::Impl::solve_momentum(int a) {
 // The residuals of all faces come from the old u (kept in sweep_residual), so the faces can be
 // shared between the threads in any way; each row's product sums its entries in column order
 // from zero (the bits of Eigen's row-major product), from the step's records (momentum_rows).
-void GasSolver::Impl::momentum_sweep(int a) {
+void GasSolver::Impl::momentum_sweeps() {
   const StaggeredGrid& g = grid;
-  double* u = s.velocity[a].data();
-  const detail::StencilRows& rows = momentum_rows[a];
-  const long nf = rows.n, pad = rows.s2;
-  std::vector<double>& res = sweep_residual[a];
-  res.resize(nf);
-  double* old_u = detail::with_zero_pads(sweep_velocity[a], nf, pad);
-  const double* rhs = momentum_rhs[a].data();
   constexpr int kRecord = detail::StencilRows::kRecord;
   constexpr int kDiagonal = detail::StencilRows::position(0, 0);
-  const bool parallel = nf > kParallelMin;
-#pragma omp parallel if (parallel)
+  std::array<double*, 3> old_u{};
+  long largest = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (!has_unknowns[a]) continue;
+    const detail::StencilRows& rows = momentum_rows[a];
+    sweep_residual[a].resize(rows.n);
+    old_u[a] = detail::with_zero_pads(sweep_velocity[a], rows.n, rows.s2);
+    largest = std::max(largest, rows.n);
+  }
+  const double* p = s.pressure.data();
+  const double* pn = step_pressure.data();
+  // One parallel region for all axes (the axes' equations are independent): the old
+  // velocities, then the residuals from them, then the updates.
+#pragma omp parallel if (largest > kParallelMin)
   {
-#pragma omp for schedule(static)
-    for (long f = 0; f < nf; ++f) old_u[f] = u[f];
-#pragma omp for schedule(static)
-    for (long f0 = 0; f0 < nf; f0 += 256)  // one call per 256 rows (the kernel's own loop)
-      detail::residual_in_column_order(rows, rhs, old_u, res.data(), f0, std::min(nf, f0 + 256));
-    const double A = g.face_area(a);
-    const double* p = s.pressure.data();
-    const double* pn = step_pressure.data();
-    for_each_unknown_face(a, [&](long f, long lo, long hi) {
-      const double dp = (hi < 0 ? 0.0 : p[hi] - pn[hi]) - (p[lo] - pn[lo]);
-      u[f] += (res[f] - eps_face[a][f] * A * dp) / rows.c[kRecord * f + kDiagonal];
-    });
+    for (int a = 0; a < 3; ++a) {
+      if (!has_unknowns[a]) continue;
+      const double* u = s.velocity[a].data();
+#pragma omp for schedule(static) nowait
+      for (long f = 0; f < momentum_rows[a].n; ++f) old_u[a][f] = u[f];
+    }
+#pragma omp barrier
+    for (int a = 0; a < 3; ++a) {
+      if (!has_unknowns[a]) continue;
+      const detail::StencilRows& rows = momentum_rows[a];
+      const long nf = rows.n;
+#pragma omp for schedule(static) nowait
+      for (long f0 = 0; f0 < nf; f0 += 256)  // one call per 256 rows (the kernel's own loop)
+        detail::residual_in_column_order(rows, momentum_rhs[a].data(), old_u[a],
+                                         sweep_residual[a].data(), f0, std::min(nf, f0 + 256));
+    }
+#pragma omp barrier
+    for (int a = 0; a < 3; ++a) {
+      if (!has_unknowns[a]) continue;
+      const double A = g.face_area(a);
+      const double* res = sweep_residual[a].data();
+      const double* c = momentum_rows[a].c.data();
+      double* u = s.velocity[a].data();
+      for_each_unknown_face(a, [&](long f, long lo, long hi) {
+        const double dp = (hi < 0 ? 0.0 : p[hi] - pn[hi]) - (p[lo] - pn[lo]);
+        u[f] += (res[f] - eps_face[a][f] * A * dp) / c[kRecord * f + kDiagonal];
+      });
+    }
   }
 }
 

@@ -71,10 +71,10 @@ double GasSolver::Impl::assemble_pressure() {
   }
   // Tolerance scale: the mass throughflow, or the gas mass per step if nothing flows.
   double through = 0, mass = 0;
-  for (std::size_t f = 0; f < g.faces(2); ++f) {
+  for_each_bottom_and_top_face([&](std::size_t f) {
     const FaceKind k = face_kind[2][f];
     if (k == FaceKind::inflow || k == FaceKind::outlet) through += std::abs(s.mass_flux[2][f]);
-  }
+  });
   if (through > 0) return through;
   for (std::size_t c = 0; c < g.cells(); ++c) mass += s.porosity[c] * s.density[c] * V;
   return mass / dt;

@@ -406,8 +406,7 @@ StepReport GasSolver::step(const GasSources& sources) {
   for (int corrector = 1; corrector <= m.opt.correctors; ++corrector) {
     t0 = Clock::now();
     if (corrector > 1) {
-      for (int a = 0; a < 3; ++a)
-        if (m.has_unknowns[a]) m.momentum_sweep(a);
+      m.momentum_sweeps();
       if (m.gas.compressible) m.interpolate_to_faces();  // densities changed
     }
     const double scale = m.assemble_pressure();
@@ -453,10 +452,10 @@ StepReport GasSolver::step(const GasSources& sources) {
   if (trouble) m.check_state();  // throws
   // Mass balance of the step with the stored fluxes.
   const double V = g.cell_volume();
-  for (std::size_t f = 0; f < g.faces(2); ++f) {
+  m.for_each_bottom_and_top_face([&](std::size_t f) {
     if (m.face_kind[2][f] == FaceKind::inflow) rep.mass_in += m.s.mass_flux[2][f] * dt;
     if (m.face_kind[2][f] == FaceKind::outlet) rep.mass_out += m.s.mass_flux[2][f] * dt;
-  }
+  });
   double old_mass = 0, new_mass = 0;
   for (std::size_t c = 0; c < g.cells(); ++c) {
     old_mass += m.mass_old[c] * V;

@@ -91,7 +91,7 @@ struct GasSolver::Impl {
 
   void assemble_momentum(int axis, const GasSources& src);
   int solve_momentum(int axis);
-  void momentum_sweep(int axis);
+  void momentum_sweeps();      // every axis, before a further corrector
   double assemble_pressure();  // returns the mass-flow scale of the tolerance, kg s-1
   int solve_pressure(int corrector, double scale);
   void close_global_balance();
@@ -118,6 +118,16 @@ struct GasSolver::Impl {
               lo[0] + static_cast<long>(n[0]) * (lo[1] + static_cast<long>(n[1]) * lo[2]);
           f(face, clo, kind == FaceKind::outlet ? -1L : clo + cs);
         }
+  }
+
+  // f(face) for the z-faces of the bottom and the top plane, where the inflow and outlet
+  // faces are (in that order).
+  template <class F>
+  void for_each_bottom_and_top_face(F&& f) const {
+    const std::size_t plane = static_cast<std::size_t>(grid.n(0)) * grid.n(1);
+    const std::size_t top = grid.faces(2) - plane;
+    for (std::size_t face = 0; face < plane; ++face) f(face);
+    for (std::size_t face = top; face < grid.faces(2); ++face) f(face);
   }
 
   std::string where_cell(const Int3& c) const;
