@@ -83,12 +83,9 @@ class MomentumAssembly {
   // Prescribed faces: a diagonal row scaled like the others (the gas's inertia), so it weighs
   // no more than they do in the solver's residual norm.
   void prescribed_faces() {
-    const long nf = static_cast<long>(g_.faces(A));
-    const FaceKind* kind = m_.face_kind[A].data();
     const double* erho = m_.erho_face_old[A].data();
     const double* u = u_[A];
-    for (long f = 0; f < nf; ++f) {
-      if (is_unknown(kind[f])) continue;
+    for (const std::size_t f : m_.prescribed_faces[A]) {
       const double scale = erho[f] * V_ / dt_;
       double* c = rec_ + kRecord * f;
       std::fill(c, c + kRecord, 0.0);

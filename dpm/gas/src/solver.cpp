@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include "sfb/core/error.hpp"
 #include "solver_impl.hpp"
@@ -130,6 +131,7 @@ void GasSolver::Impl::classify_faces() {
     face_section[a].assign(nf, -1);
     has_unknowns[a] = false;
     prescribed_faces[a].clear();
+    if (a == 0) inflow_faces.clear();
     for (std::size_t f = 0; f < nf; ++f) {
       const Int3 hi = grid.face_coords(a, f);
       const Int3 lo = shifted(hi, a, -1);
@@ -152,6 +154,10 @@ void GasSolver::Impl::classify_faces() {
           break;
       }
       if (!is_unknown(face_kind[a][f])) prescribed_faces[a].push_back(f);
+      if (face_kind[a][f] == FaceKind::inflow) {
+        if (a != 2) throw std::logic_error("gas: an inflow face not on the bottom");
+        inflow_faces.push_back(f);
+      }
     }
   }
 }
@@ -183,14 +189,16 @@ void GasSolver::Impl::build_patterns() {
 
 void GasSolver::Impl::set_boundary_velocities(double t) {
   for (int a = 0; a < 3; ++a)
-    for (const std::size_t f : prescribed_faces[a]) {
-      const FaceKind k = face_kind[a][f];
-      if (k == FaceKind::wall) s.velocity[a][f] = 0;
-      if (k == FaceKind::inflow) {
-        const Int3 inside = grid.face_coords(a, f);  // inflow faces are on the bottom, k = 0
-        s.velocity[a][f] = boundaries.inflow[face_section[a][f]].velocity_at(t) / eps_at(inside);
-      }
-    }
+    for (const std::size_t f : prescribed_faces[a])
+      if (face_kind[a][f] == FaceKind::wall) s.velocity[a][f] = 0;
+  set_inflow_velocities(t);
+}
+
+void GasSolver::Impl::set_inflow_velocities(double t) {
+  for (const std::size_t f : inflow_faces) {
+    const Int3 inside = grid.face_coords(2, f);  // inflow faces are on the bottom, k = 0
+    s.velocity[2][f] = boundaries.inflow[face_section[2][f]].velocity_at(t) / eps_at(inside);
+  }
 }
 
 // The mean of the two cells beside each face, a row of faces along x at a time; a boundary
@@ -387,7 +395,7 @@ StepReport GasSolver::step(const GasSources& sources) {
   }
   m.s.porosity = sources.porosity;
   m.interpolate_to_faces();
-  m.set_boundary_velocities(t_new);
+  m.set_inflow_velocities(t_new);
   m.step_pressure = m.s.pressure;
   rep.timings.other += seconds_since(t0);
 

@@ -40,6 +40,7 @@ struct GasSolver::Impl {
   std::array<std::vector<FaceKind>, 3> face_kind;
   std::array<std::vector<int>, 3> face_section;  // inflow section of an inflow face, else -1
   std::array<std::vector<std::size_t>, 3> prescribed_faces;  // the wall and inflow faces
+  std::vector<std::size_t> inflow_faces;                     // z-faces (the bottom's)
   // Per unknown face, what lies beyond each side s = 2 axis + (side > 0) of its control volume
   // where that is a boundary: bit s a no-slip wall or inflow (tangential velocity 0), bit 6 + s
   // the outlet (stress-free). Fixed by the boundaries; read by the momentum assembly.
@@ -84,7 +85,9 @@ struct GasSolver::Impl {
   void classify_faces();
   void classify_momentum_boundaries();  // momentum_boundary, after classify_faces
   void build_patterns();
-  void set_boundary_velocities(double t);
+  void set_boundary_velocities(double t);  // walls 0, inflow U_s / eps at time t
+  // The inflow faces' only: nothing else writes a wall face's velocity, so it stays 0.
+  void set_inflow_velocities(double t);
   void interpolate_to_faces();  // eps_face (current porosity), rho_face (current density)
   void hydrostatic_rest();
   void update_mass_fluxes();  // eps_f rho_f u A on every face
