@@ -125,13 +125,13 @@ GasSolver::Impl::Impl(const StaggeredGrid& g, const GasBoundaries& b, const GasP
 }
 
 void GasSolver::Impl::classify_faces() {
+  inflow_faces.clear();
   for (int a = 0; a < 3; ++a) {
     const std::size_t nf = grid.faces(a);
     face_kind[a].assign(nf, FaceKind::interior);
     face_section[a].assign(nf, -1);
     has_unknowns[a] = false;
     prescribed_faces[a].clear();
-    if (a == 0) inflow_faces.clear();
     for (std::size_t f = 0; f < nf; ++f) {
       const Int3 hi = grid.face_coords(a, f);
       const Int3 lo = shifted(hi, a, -1);
