@@ -8,18 +8,9 @@
 #endif
 
 #include "parallel.hpp"
+#include "team_barrier.hpp"
 
 namespace sfb::dpm::detail {
-
-namespace {
-
-void barrier() {
-#ifdef _OPENMP
-#pragma omp barrier
-#endif
-}
-
-}  // namespace
 
 BandCholeskyCg::BandCholeskyCg(Int3 cells)
     : n_(static_cast<long>(cells[0]) * cells[1] * cells[2]),
@@ -144,13 +135,14 @@ void BandCholeskyCg::factor_separator() {
 }
 
 void BandCholeskyCg::prepare(const StencilMatrix& M) {
+  TeamBarrier barrier;
 #pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   {
     each_part([&](int part) {
       copy_matrix(M, part);
       if (part < 2) factor(part);
     });
-    barrier();
+    barrier.wait();
 #pragma omp master
     factor_separator();
   }
@@ -241,10 +233,11 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
   SolveStats result{max_iterations, false};
   enum Sum { kNorm, kRz, kPq };
   for (auto& p : parts_) p.fill(0.0);
+  TeamBarrier barrier;
 #pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   {
     auto total = [&](Sum kind) {
-      barrier();
+      barrier.wait();
       const auto& p = parts_[kind];
       return (p[0] + p[1]) + p[2];
     };
@@ -252,11 +245,11 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
       each_part([&](int part) {
         if (part < 2) forward(part);
       });
-      barrier();
+      barrier.wait();
       each_part([&](int part) {
         if (part == 2) separator_solve();
       });
-      barrier();
+      barrier.wait();
       each_part([&](int part) {
         if (part < 2) backward(part);
       });
@@ -274,7 +267,7 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
         v.x[j] = v.p[j] = xv[v.cells[j]];
       }
     });
-    barrier();
+    barrier.wait();
     each_part([&](int part) {
       apply(part);
       const Vectors v = vectors(part);
@@ -325,7 +318,7 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
           const Vectors v = vectors(part);
           for (long j = 0; j < v.n; ++j) v.p[j] = v.z[j] + beta * v.p[j];
         });
-        barrier();
+        barrier.wait();
         rz = rz_new;
       }
     }
