@@ -7,10 +7,13 @@
 // large time steps), and the caller then finishes with a Krylov solver. Serial and in one
 // fixed order: the same result for any thread count. Internal to sfb_dpm_gas.
 #include <algorithm>
+#include <array>
+#include <span>
 #include <vector>
 
 #include "sfb/dpm/gas/grid.hpp"
 #include "stencil_matrix.hpp"
+#include "team_barrier.hpp"
 
 namespace sfb::dpm::detail {
 
@@ -48,7 +51,33 @@ inline double* with_zero_pads(std::vector<double>& v, long n, long pad) {
 
 GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
                                          double tolerance, int max_sweeps, double slow = 0.5);
-// The same, with the rows built from M first.
+
+// The same for several systems at once, shared by the threads of the caller's parallel
+// region in the grid's lower and upper half, where the assembly and the pressure parts have
+// their rows (a row whose data another core wrote last costs ~1.4 times as much). In each
+// system the planes below the middle one (block L) and those above it (block U) are swept at
+// once while the middle plane M holds still, then M on the first thread: exact Gauss-Seidel
+// in the order L, U, M forward and M, U, L backward, so the same bits for any number of
+// threads. The systems go through each phase together, one barrier after each. Every thread
+// of the team calls it with the same arguments; threads past the second only wait. The x are
+// complete after the team's next barrier.
+struct TwoBlockWork {                           // a system's shared work space
+  std::vector<double> x, delta;                 // with a plane of zeros on either side
+  std::array<std::array<double, 3>, 3> sums{};  // per kind of sum: the L, U and M shares
+};
+struct TwoBlockSystem {
+  const StencilRows* rows;
+  const double* b;
+  double* x;
+  TwoBlockWork* work;
+  GaussSeidelResult result{};
+  bool done = false;
+};
+inline constexpr std::size_t kMaxSystems = 3;  // (one per axis)
+void two_block_gauss_seidel(std::span<TwoBlockSystem> systems, double tolerance, int max_sweeps,
+                            TeamBarrier& barrier, double slow = 0.5);
+
+// The same as symmetric_gauss_seidel above, with the rows built from M first.
 GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
                                          double* x, double tolerance, int max_sweeps,
                                          double slow = 0.5);

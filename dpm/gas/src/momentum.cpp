@@ -9,14 +9,39 @@
 
 namespace sfb::dpm {
 
-// Symmetric Gauss-Seidel first (gauss_seidel.hpp); if it converges slowly, BiCGSTAB with
-// the Jacobi preconditioner finishes from where it stopped.
-int GasSolver::Impl::solve_momentum(int a) {
-  double* x = s.velocity[a].data();
+// Symmetric Gauss-Seidel first, every axis on the threads in the grid's lower and upper half
+// (gauss_seidel.hpp); for an axis where it converges slowly, BiCGSTAB with the Jacobi
+// preconditioner finishes from where it stopped.
+std::array<int, 3> GasSolver::Impl::solve_momentum() {
   const int max_sweeps = std::min(kGaussSeidelSweeps, opt.momentum_max_iterations);
-  const detail::GaussSeidelResult gs = detail::symmetric_gauss_seidel(
-      momentum_rows[a], momentum_rhs[a].data(), x, opt.momentum_tolerance, max_sweeps);
+  std::array<detail::GaussSeidelResult, 3> gs{};
+  long largest = 0;
+  for (int a = 0; a < 3; ++a)
+    if (has_unknowns[a]) largest = std::max(largest, momentum_rows[a].n);
+  detail::TeamBarrier barrier;
+#pragma omp parallel if (largest > kParallelMin)
+  {
+    std::array<detail::TwoBlockSystem, 3> systems;
+    std::size_t k = 0;
+    for (int a = 0; a < 3; ++a)
+      if (has_unknowns[a])
+        systems[k++] = {&momentum_rows[a], momentum_rhs[a].data(), s.velocity[a].data(),
+                        &momentum_gauss_seidel[a]};
+    detail::two_block_gauss_seidel(std::span(systems.data(), k), opt.momentum_tolerance, max_sweeps,
+                                   barrier);
+#pragma omp master
+    for (std::size_t i = 0, a = 0; a < 3; ++a)
+      if (has_unknowns[a]) gs[a] = systems[i++].result;  // (every thread has the same)
+  }
+  std::array<int, 3> iterations{};
+  for (int a = 0; a < 3; ++a)
+    if (has_unknowns[a]) iterations[a] = finish_momentum(a, gs[a]);
+  return iterations;
+}
+
+int GasSolver::Impl::finish_momentum(int a, const detail::GaussSeidelResult& gs) {
   if (gs.converged && std::isfinite(gs.relative_residual)) return gs.sweeps;
+  double* x = s.velocity[a].data();
   MomentumKrylov& k = momentum_solver[a];
   momentum_rows[a].to_matrix(momentum[a]);
   k.compute(momentum[a].A);

@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <stdexcept>
 
 #include "sfb/core/error.hpp"
@@ -47,25 +46,6 @@ void check_options(const GasSolverOptions& o, const GasProperties& gas) {
   if (gas.compressible && !(gas.molar_mass > 0 && gas.temperature > 0))
     bad_gas("molar_mass/temperature", "positive values (kg mol-1, K)");
   if (!gas.compressible && !(gas.density > 0)) bad_gas("density", "a density > 0 kg m-3");
-}
-
-// f(a) for every axis with momentum unknowns, the axes concurrently (one per thread; each
-// axis's work is independent of the others', so the result is the same for any thread
-// count). An exception from an axis is rethrown after the loop, the lowest axis's first.
-template <class F>
-void for_each_momentum_axis(const std::array<bool, 3>& active, F&& f) {
-  std::array<std::exception_ptr, 3> error;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int a = 0; a < 3; ++a) {
-    if (!active[a]) continue;
-    try {
-      f(a);
-    } catch (...) {
-      error[a] = std::current_exception();
-    }
-  }
-  for (const std::exception_ptr& e : error)
-    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace
@@ -407,8 +387,7 @@ StepReport GasSolver::step(const GasSources& sources) {
     if (m.has_unknowns[a]) m.assemble_momentum(a, sources);
   rep.timings.momentum_assembly += seconds_since(t0);
   t0 = Clock::now();
-  for_each_momentum_axis(m.has_unknowns,
-                         [&](int a) { rep.momentum_iterations[a] = m.solve_momentum(a); });
+  rep.momentum_iterations = m.solve_momentum();
   rep.timings.momentum_solve += seconds_since(t0);
 
   for (int corrector = 1; corrector <= m.opt.correctors; ++corrector) {

@@ -65,6 +65,7 @@ struct GasSolver::Impl {
   std::array<detail::StencilRows, 3> momentum_rows;
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
+  std::array<detail::TwoBlockWork, 3> momentum_gauss_seidel;
   std::array<MomentumKrylov, 3> momentum_solver;
   detail::StencilMatrix pressure;
   Eigen::VectorXd pressure_rhs, pressure_correction;
@@ -93,7 +94,8 @@ struct GasSolver::Impl {
   void update_mass_fluxes();  // eps_f rho_f u A on every face
 
   void assemble_momentum(int axis, const GasSources& src);
-  int solve_momentum(int axis);
+  std::array<int, 3> solve_momentum();  // every axis; returns the iterations per axis
+  int finish_momentum(int axis, const detail::GaussSeidelResult& gs);  // the Krylov fallback
   void momentum_sweeps();      // every axis, before a further corrector
   double assemble_pressure();  // returns the mass-flow scale of the tolerance, kg s-1
   int solve_pressure(int corrector, double scale);
