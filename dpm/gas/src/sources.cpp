@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "parallel.hpp"
 #include "sfb/core/error.hpp"
 
 namespace sfb::dpm {
@@ -34,7 +35,33 @@ std::array<std::vector<double>, 3> GasSources::cells_to_faces(const StaggeredGri
   return faces;
 }
 
+// Most steps find nothing wrong: one parallel pass looks, and only when it finds something
+// does the serial search name the first bad entry (name_the_fault).
 void GasSources::check(const StaggeredGrid& grid) const {
+  bool sizes = porosity.size() == grid.cells();
+  for (int a = 0; a < 3; ++a)
+    sizes = sizes && drag_coefficient[a].size() == grid.faces(a) &&
+            drag_source[a].size() == grid.faces(a);
+  if (!sizes) name_the_fault(grid);
+  const long nc = static_cast<long>(porosity.size());
+  bool bad = false;
+#pragma omp parallel reduction(|| : bad) if (nc > detail::kParallelMin)
+  {
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < nc; ++c) bad |= !(porosity[c] > 0 && porosity[c] <= 1);
+    for (int a = 0; a < 3; ++a) {
+      const double* beta = drag_coefficient[a].data();
+      const double* src = drag_source[a].data();
+      const long nf = static_cast<long>(drag_coefficient[a].size());
+#pragma omp for schedule(static) nowait
+      for (long f = 0; f < nf; ++f)
+        bad |= !(beta[f] >= 0 && std::isfinite(beta[f]) && std::isfinite(src[f]));
+    }
+  }
+  if (bad) name_the_fault(grid);
+}
+
+void GasSources::name_the_fault(const StaggeredGrid& grid) const {
   static const char* axes[3] = {"x", "y", "z"};
   if (porosity.size() != grid.cells())
     throw InputError(

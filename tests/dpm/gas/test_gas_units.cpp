@@ -132,6 +132,18 @@ TEST(GasSources, CheckNamesTheBadEntry) {
   s = GasSources::empty(g);
   s.drag_source[0].pop_back();
   EXPECT_THROW(s.check(g), sfb::InputError);
+  // A grid whose check runs on the threads (over 4,000 cells): a bad value in the upper half.
+  const StaggeredGrid big({30, 1, 200}, {0.005, 0.015, 0.005});
+  GasSources b = GasSources::empty(big);
+  b.check(big);
+  b.drag_source[2][b.drag_source[2].size() - 2] = NAN;
+  try {
+    b.check(big);
+    FAIL();
+  } catch (const sfb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("drag_source[z] at face 6028"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(GasSolver, HydrostaticRestStaysAtRest) {

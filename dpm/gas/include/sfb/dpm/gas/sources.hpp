@@ -30,6 +30,9 @@ struct GasSources {
   // InputError naming the array and the first bad entry unless the sizes fit the grid,
   // 0 < porosity <= 1, beta >= 0, and every value is finite.
   void check(const StaggeredGrid& grid) const;
+
+ private:
+  void name_the_fault(const StaggeredGrid& grid) const;  // the serial search of check()
 };
 
 }  // namespace sfb::dpm
