@@ -314,7 +314,6 @@ void GasSolver::reset(const GasSources& sources) {
   m.steps = 0;
   m.set_boundary_velocities(0.0);
   m.update_mass_fluxes();
-  m.porosity_old = m.s.porosity;
   m.mass_old.resize(m.grid.cells());
   for (std::size_t c = 0; c < m.grid.cells(); ++c) m.mass_old[c] = m.s.porosity[c] * m.s.density[c];
 }
@@ -352,7 +351,6 @@ void GasSolver::restore(const GasState& state, double time, std::int64_t steps) 
               m.pressure.values());
     m.pressure_solver->prepare(m.pressure);
   }
-  m.porosity_old = m.s.porosity;
   m.mass_old.resize(g.cells());
   for (std::size_t c = 0; c < g.cells(); ++c) m.mass_old[c] = m.s.porosity[c] * m.s.density[c];
 }
@@ -451,7 +449,6 @@ StepReport GasSolver::step(const GasSources& sources) {
   }
   rep.mass_change = new_mass - old_mass;
   rep.balance_error = rep.mass_change - (rep.mass_in - rep.mass_out);
-  m.porosity_old = m.s.porosity;
   m.time = t_new;
   ++m.steps;
   rep.step = m.steps;

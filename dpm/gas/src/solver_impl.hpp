@@ -48,7 +48,6 @@ struct GasSolver::Impl {
   std::array<bool, 3> has_unknowns{};
 
   GasState s;
-  std::vector<double> porosity_old;  // eps_f^n
   std::vector<double> mass_old;      // (eps rho)^n per cell, kg m-3
   double time = 0;
   std::int64_t steps = 0;
