@@ -90,6 +90,7 @@ void GasSolver::Impl::momentum_sweeps() {
   const double* pn = step_pressure.data();
   // One parallel region for all axes (the axes' equations are independent): the old
   // velocities, then the residuals from them, then the updates.
+  detail::TeamBarrier barrier;
 #pragma omp parallel if (largest > kParallelMin)
   {
     for (int a = 0; a < 3; ++a) {
@@ -98,7 +99,7 @@ void GasSolver::Impl::momentum_sweeps() {
 #pragma omp for schedule(static) nowait
       for (long f = 0; f < momentum_rows[a].n; ++f) old_u[a][f] = u[f];
     }
-#pragma omp barrier
+    barrier.wait();
     for (int a = 0; a < 3; ++a) {
       if (!has_unknowns[a]) continue;
       const detail::StencilRows& rows = momentum_rows[a];
@@ -108,7 +109,7 @@ void GasSolver::Impl::momentum_sweeps() {
         detail::residual_in_column_order(rows, momentum_rhs[a].data(), old_u[a],
                                          sweep_residual[a].data(), f0, std::min(nf, f0 + 256));
     }
-#pragma omp barrier
+    barrier.wait();
     for (int a = 0; a < 3; ++a) {
       if (!has_unknowns[a]) continue;
       const double A = g.face_area(a);

@@ -57,14 +57,18 @@ class MomentumAssembly {
     if (mu_ > 0) m_.normal_stress.resize(g_.cells());
     const long rows = static_cast<long>(fd_[1]) * fd_[2];
     const long nf = static_cast<long>(g_.faces(A));
+    detail::TeamBarrier barrier;
 #pragma omp parallel if (nf > kParallelMin)
     {
-      if (mu_ > 0) normal_stress();  // (ends with a barrier: the rows read it)
-      thread_local Row r;            // kept between calls: no allocation per step
+      if (mu_ > 0) {
+        normal_stress();
+        barrier.wait();  // the rows read it
+      }
+      thread_local Row r;  // kept between calls: no allocation per step
       r.ap.resize(static_cast<std::size_t>(fd_[0]));
       r.nb.resize(r.ap.size());
       r.b.resize(r.ap.size());
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait  // (the region's end waits)
       for (long row = 0; row < rows; ++row) assemble_row(r, row);
     }
   }
@@ -97,11 +101,11 @@ class MomentumAssembly {
 
   // The explicit normal stress at each cell centre (3.4): mu du_A/dx_A + (lambda - 2/3 mu)
   // div u; the implicit part supplies the other mu du_A/dx_A. Shared out among the threads
-  // of the caller's parallel region (sized by the caller).
+  // of the caller's parallel region (sized by the caller; no barrier at its end).
   void normal_stress() {
     const double lambda_eff = m_.gas.bulk_viscosity - 2.0 / 3.0 * mu_;
     double* sigma = m_.normal_stress.data();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (int k = 0; k < n_[2]; ++k)
       for (int j = 0; j < n_[1]; ++j) {
         const long c0 = cs_[1] * j + cs_[2] * k;

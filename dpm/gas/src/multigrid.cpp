@@ -1,4 +1,5 @@
 #include "multigrid.hpp"
+#include "team_barrier.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,7 @@ struct Stencil {
 struct SolveTeam {
   bool on = false;
   std::array<std::array<double, kSumBlocks>, 2>* parts = nullptr;  // shared partial sums
+  TeamBarrier* barrier = nullptr;                                  // shared (when on)
   int turn = 0;  // this thread's count of sums, mod 2
 
   // `on` must be false inside `omp single`: a barrier must be reached by the whole team.
@@ -53,7 +55,7 @@ struct SolveTeam {
     if (on) {
       const long t = omp_get_thread_num(), T = omp_get_num_threads();
       body(n * t / T, n * (t + 1) / T);
-#pragma omp barrier
+      barrier->wait();
       return;
     }
 #endif
@@ -334,11 +336,13 @@ SolveStats MultigridCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv, do
   double* q = q_.data();
   std::copy(x, x + n, pp);
   SolveStats result{max_iterations, false};
+  TeamBarrier barrier;
 #pragma omp parallel if (n >= kLevelParallelMin)
   {
     SolveStats mine{max_iterations, false};
     SolveTeam team;
     team.parts = &parts_;
+    team.barrier = &barrier;
 #ifdef _OPENMP
     team.on = omp_get_num_threads() > 1;
 #endif

@@ -28,6 +28,7 @@ double GasSolver::Impl::assemble_pressure() {
   const long nc = static_cast<long>(g.cells());
   // One parallel region: the faces' fluxes and couplings, then (after the barrier) the cells'
   // rows from them.
+  detail::TeamBarrier barrier;
 #pragma omp parallel if (nc > kParallelMin)
   {
     for (int a = 0; a < 3; ++a) {
@@ -42,8 +43,8 @@ double GasSolver::Impl::assemble_pressure() {
         coef[a][f] = is_unknown(face_kind[a][f]) ? erho * A * eps_face[a][f] * A / a_c[a][f] : 0.0;
       }
     }
-#pragma omp barrier
-#pragma omp for schedule(static)
+    barrier.wait();
+#pragma omp for schedule(static) nowait  // (the region's end waits)
     for (long k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {

@@ -11,6 +11,7 @@
 #include "pressure_solvers.hpp"
 #include "sfb/dpm/gas/solver.hpp"
 #include "stencil_matrix.hpp"
+#include "team_barrier.hpp"
 
 namespace sfb::dpm {
 
@@ -48,7 +49,7 @@ struct GasSolver::Impl {
   std::array<bool, 3> has_unknowns{};
 
   GasState s;
-  std::vector<double> mass_old;      // (eps rho)^n per cell, kg m-3
+  std::vector<double> mass_old;  // (eps rho)^n per cell, kg m-3
   double time = 0;
   std::int64_t steps = 0;
 
@@ -104,12 +105,13 @@ struct GasSolver::Impl {
 
   // f(face, low cell, high cell or -1 beyond the outlet) for every unknown face of axis a,
   // as an orphaned `omp for`: its rows are shared between the threads of an enclosing parallel
-  // region, and run on the calling thread outside one.
+  // region (no barrier at its end: the callers' axes and loops are independent, and the
+  // region's end waits), and run on the calling thread outside one.
   template <class F>
   void for_each_unknown_face(int a, F&& f) const {
     const Int3 fd = grid.face_dims(a), n = grid.counts();
     const long cs = a == 0 ? 1 : a == 1 ? n[0] : static_cast<long>(n[0]) * n[1];
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long k = 0; k < fd[2]; ++k)
       for (int j = 0; j < fd[1]; ++j)
         for (int i = 0; i < fd[0]; ++i) {
