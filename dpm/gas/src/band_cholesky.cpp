@@ -135,6 +135,7 @@ void BandCholeskyCg::factor_separator() {
 }
 
 void BandCholeskyCg::prepare(const StencilMatrix& M) {
+  pending_ = nullptr;
   TeamBarrier barrier;
 #pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
   {
@@ -148,9 +149,10 @@ void BandCholeskyCg::prepare(const StencilMatrix& M) {
   }
 }
 
+// The copy into the parts' order is left to the next solve's parallel region (one region
+// fewer per corrector).
 void BandCholeskyCg::update(const StencilMatrix& M) {
-#pragma omp parallel num_threads(team_size()) if (n_ > kParallelMin)
-  each_part([&](int part) { copy_matrix(M, part); });
+  pending_ = &M;
 }
 
 // q = A p on one part, returning its share of p . q. A block: its own stencil and, in its
@@ -261,6 +263,7 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
       parts_[kRz][part] = s;
     };
     each_part([&](int part) {
+      if (pending_) copy_matrix(*pending_, part);
       const Vectors v = vectors(part);
       for (long j = 0; j < v.n; ++j) {
         v.b[j] = bv[v.cells[j]];
@@ -329,6 +332,7 @@ SolveStats BandCholeskyCg::solve(const Eigen::VectorXd& bv, Eigen::VectorXd& xv,
 #pragma omp master
     result = mine;
   }
+  pending_ = nullptr;
   return result;
 }
 

@@ -82,6 +82,7 @@ class BandCholeskyCg final : public PressureLinearSolver {
   // the next sum of one kind never meets another still reading the last (a barrier lies
   // between any two sums of a kind).
   std::array<std::array<double, 3>, 3> parts_{};
+  const StencilMatrix* pending_ = nullptr;  // values for the next solve to copy (update)
 };
 
 }  // namespace sfb::dpm::detail

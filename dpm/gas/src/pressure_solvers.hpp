@@ -25,7 +25,8 @@ class PressureLinearSolver {
   // Recomputes the preconditioner for the matrix's current values.
   virtual void prepare(const StencilMatrix& M) = 0;
   // The matrix's values changed since `prepare` (a later corrector of the step): the next
-  // solve must use them, while the preconditioner may stay as prepared.
+  // solve must use them, while the preconditioner may stay as prepared. M must live until
+  // that solve (the band solver reads it there).
   virtual void update(const StencilMatrix& M) = 0;
   // Solves A x = b from the guess in x until sum |b - A x| <= tolerance (the cells' mass
   // residual, kg s-1).

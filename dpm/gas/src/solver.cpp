@@ -183,7 +183,7 @@ void GasSolver::Impl::set_inflow_velocities(double t) {
 
 // The mean of the two cells beside each face, a row of faces along x at a time; a boundary
 // face takes its inside cell twice.
-void GasSolver::Impl::interpolate_to_faces() {
+void GasSolver::Impl::interpolate_to_faces(bool old_time) {
   const Int3 n = grid.counts();
   const std::array<long, 3> cs{1, n[0], static_cast<long>(n[0]) * n[1]};
   const double* eps = s.porosity.data();
@@ -195,6 +195,7 @@ void GasSolver::Impl::interpolate_to_faces() {
     const long rows = static_cast<long>(fd[1]) * fd[2];
     double* ef = eps_face[a].data();
     double* rf = rho_face[a].data();
+    double* erho_old = erho_face_old[a].data();
 #pragma omp for schedule(static) nowait
     for (long row = 0; row < rows; ++row) {
       const int j = static_cast<int>(row % fd[1]), k = static_cast<int>(row / fd[1]);
@@ -220,6 +221,8 @@ void GasSolver::Impl::interpolate_to_faces() {
           rf[f0 + i] = 0.5 * (rho[c0 + i] + rho[c1 + i]);
         }
       }
+      if (old_time)
+        for (int i = 0; i < fd[0]; ++i) erho_old[f0 + i] = ef[f0 + i] * rf[f0 + i];
     }
   }
 }
@@ -364,13 +367,7 @@ StepReport GasSolver::step(const GasSources& sources) {
   const double dt = m.opt.time_step, t_new = m.time + dt;
 
   // Old-time face values ((eps rho)^n), then the new porosity and boundary velocities.
-  m.interpolate_to_faces();
-#pragma omp parallel if (static_cast <long>(g.cells()) > kParallelMin)
-  for (int a = 0; a < 3; ++a) {
-    const long nf = static_cast<long>(g.faces(a));
-#pragma omp for schedule(static) nowait
-    for (long f = 0; f < nf; ++f) m.erho_face_old[a][f] = m.eps_face[a][f] * m.rho_face[a][f];
-  }
+  m.interpolate_to_faces(true);
   m.s.porosity = sources.porosity;
   m.interpolate_to_faces();
   m.set_inflow_velocities(t_new);

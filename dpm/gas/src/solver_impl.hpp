@@ -89,7 +89,9 @@ struct GasSolver::Impl {
   void set_boundary_velocities(double t);  // walls 0, inflow U_s / eps at time t
   // The inflow faces' only: nothing else writes a wall face's velocity, so it stays 0.
   void set_inflow_velocities(double t);
-  void interpolate_to_faces();  // eps_face (current porosity), rho_face (current density)
+  // eps_face (current porosity), rho_face (current density); with old_time also
+  // erho_face_old = their product ((eps rho)^n at the start of a step).
+  void interpolate_to_faces(bool old_time = false);
   void hydrostatic_rest();
   void update_mass_fluxes();  // eps_f rho_f u A on every face
 
