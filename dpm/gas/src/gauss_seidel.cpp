@@ -110,43 +110,6 @@ double residual_squared_after(const Rows& m, const double* delta, long begin, lo
   return sum;
 }
 
-// A symmetric sweep; returns ||b - A x||^2 after it.
-template <bool Y>
-double symmetric_sweep(const Rows& m, const double* b, double* x, double* delta, long n) {
-  sweep<Y, 1>(m, b, x, nullptr, 0, n / m.s1);
-  sweep<Y, -1>(m, b, x, delta, 0, n / m.s1);
-  return residual_squared_after<Y>(m, delta, 0, n);
-}
-
-template <bool Y>
-GaussSeidelResult solve(const Rows& m, const double* b, double* x, double* delta, long n,
-                        double tolerance, int max_sweeps, double slow) {
-  double b2 = 0;
-  for (long r = 0; r < n; ++r) b2 += b[r] * b[r];
-  GaussSeidelResult res;
-  const double limit = tolerance * tolerance * b2;
-  double r2 = residual_squared<Y>(m, b, x, 0, n);
-  while (true) {
-    res.relative_residual = b2 > 0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
-    if (r2 <= limit) {
-      res.converged = true;
-      return res;
-    }
-    if (res.sweeps >= max_sweeps) return res;
-    double r2_new = symmetric_sweep<Y>(m, b, x, delta, n);
-    ++res.sweeps;
-    // The estimate leaves out each row's own round-off (~eps a_rr |x_r|), which matters only
-    // near a tolerance that small: convergence is confirmed with the full residual.
-    if (r2_new <= limit) r2_new = residual_squared<Y>(m, b, x, 0, n);
-    const bool too_slow = !(r2_new <= slow * slow * r2);  // or not finite
-    r2 = r2_new;
-    if (too_slow && r2 > limit) {  // leave it to the caller
-      res.relative_residual = b2 > 0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
-      return res;
-    }
-  }
-}
-
 // The rows of a system's three parts for two_block_gauss_seidel, and which of them this
 // thread sweeps.
 struct TwoBlocks {
@@ -238,8 +201,10 @@ struct TwoBlockSweeps {
 
 }  // namespace
 
-// The systems' phases in step, one barrier after each; a system leaves when solve() would
-// return, by the same tests in the same order.
+// The systems' phases in step, one barrier after each. A system leaves when it converges
+// (confirmed with the full residual: the estimate leaves out each row's own round-off,
+// ~eps a_rr |x_r|, which matters only near a tolerance that small), at max_sweeps, or after
+// a sweep that reduced its residual by less than `slow` (left to the caller's Krylov solver).
 void two_block_gauss_seidel(std::span<TwoBlockSystem> systems, double tolerance, int max_sweeps,
                             TeamBarrier& barrier, double slow) {
   const std::size_t k = systems.size();
@@ -303,7 +268,6 @@ void two_block_gauss_seidel(std::span<TwoBlockSystem> systems, double tolerance,
     each([&](std::size_t i, TwoBlockSystem& sys, auto w) {
       r2_new[i] = w.after_sweep();
       ++sys.result.sweeps;
-      // As in solve(): convergence is confirmed with the full residual.
       if (r2_new[i] <= limit[i]) {
         w.residuals();
         confirm = true;
@@ -361,29 +325,6 @@ void StencilRows::build(const StencilMatrix& M, Int3 dims) {
     }
     row[7] = 1 / row[3];
   }
-}
-
-GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
-                                         double tolerance, int max_sweeps, double slow) {
-  const long n = rows.n, s2 = rows.s2;
-  // x and the updates with a plane of zeros on either side (so no bounds tests).
-  thread_local std::vector<double> padded, padded_delta;
-  double* xp = with_zero_pads(padded, n, s2);
-  std::copy(x, x + n, xp);
-  double* delta = with_zero_pads(padded_delta, n, s2);
-  const Rows m{rows.c.data(), rows.s1, s2};
-  const GaussSeidelResult res = rows.y
-                                    ? solve<true>(m, b, xp, delta, n, tolerance, max_sweeps, slow)
-                                    : solve<false>(m, b, xp, delta, n, tolerance, max_sweeps, slow);
-  std::copy(xp, xp + n, x);
-  return res;
-}
-
-GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
-                                         double* x, double tolerance, int max_sweeps, double slow) {
-  StencilRows rows;
-  rows.build(M, dims);
-  return symmetric_gauss_seidel(rows, b, x, tolerance, max_sweeps, slow);
 }
 
 namespace {

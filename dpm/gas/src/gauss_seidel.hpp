@@ -4,8 +4,8 @@
 // diagonal, and a forward sweep followed by a backward one follows the convection both ways:
 // a few sweeps converge where BiCGSTAB needs ~10 iterations of two products each. It stops
 // early when a sweep reduces the residual by less than `slow` (viscous-dominated cases with
-// large time steps), and the caller then finishes with a Krylov solver. Serial and in one
-// fixed order: the same result for any thread count. Internal to sfb_dpm_gas.
+// large time steps), and the caller then finishes with a Krylov solver. In one fixed order of
+// rows: the same result for any thread count. Internal to sfb_dpm_gas.
 #include <algorithm>
 #include <array>
 #include <span>
@@ -49,12 +49,9 @@ inline double* with_zero_pads(std::vector<double>& v, long n, long pad) {
   return v.data() + pad;
 }
 
-GaussSeidelResult symmetric_gauss_seidel(const StencilRows& rows, const double* b, double* x,
-                                         double tolerance, int max_sweeps, double slow = 0.5);
-
-// The same for several systems at once, shared by the threads of the caller's parallel
-// region in the grid's lower and upper half, where the assembly and the pressure parts have
-// their rows (a row whose data another core wrote last costs ~1.4 times as much). In each
+// Symmetric Gauss-Seidel of several systems at once, shared by the threads of the caller's
+// parallel region in the grid's lower and upper half, where the assembly and the pressure parts
+// have their rows (a row whose data another core wrote last costs ~1.4 times as much). In each
 // system the planes below the middle one (block L) and those above it (block U) are swept at
 // once while the middle plane M holds still, then M on the first thread: exact Gauss-Seidel
 // in the order L, U, M forward and M, U, L backward, so the same bits for any number of
@@ -76,11 +73,6 @@ struct TwoBlockSystem {
 inline constexpr std::size_t kMaxSystems = 3;  // (one per axis)
 void two_block_gauss_seidel(std::span<TwoBlockSystem> systems, double tolerance, int max_sweeps,
                             TeamBarrier& barrier, double slow = 0.5);
-
-// The same as symmetric_gauss_seidel above, with the rows built from M first.
-GaussSeidelResult symmetric_gauss_seidel(const StencilMatrix& M, Int3 dims, const double* b,
-                                         double* x, double tolerance, int max_sweeps,
-                                         double slow = 0.5);
 
 // out_r = b_r - A_r x for rows begin <= r < end, each product A_r x summed in column order
 // from zero (the bits of the sparse matrix's row-major product). x is padded: x[-s2 .. -1]

@@ -1,8 +1,8 @@
-// The momentum predictors' symmetric Gauss-Seidel (dpm/gas/src/gauss_seidel.cpp, internal):
-// its interleaved lines give the bits of a plain row-by-row sweep, the residual it reports
-// from the backward sweep's updates is the true one, and it converges to the direct solution;
-// the same for the two-block version shared by the threads, in its own order of rows, with
-// the same bits on one thread and two.
+// The momentum predictors' symmetric Gauss-Seidel, two blocks and a middle plane shared by
+// the threads (dpm/gas/src/gauss_seidel.cpp, internal): its interleaved lines give the bits of
+// a plain row-by-row sweep in its order of rows, the residual it reports from the backward
+// sweep's updates is the true one, and it converges to the direct solution, with the same
+// bits on one thread and two and for several systems at once as for each alone.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseLU>
@@ -53,9 +53,9 @@ Eigen::VectorXd normal_vector(long n, unsigned seed) {
 }
 
 // Row by row in the kernel's order of terms: the neighbour updated last comes last. The rows
-// go in `order` (forward) or in its reverse (dir < 0); empty: the natural order.
+// go in `order` (forward) or in its reverse (dir < 0).
 void reference_sweep(const StencilMatrix& M, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                     Int3 dims, int dir, const std::vector<long>& order = {}) {
+                     Int3 dims, int dir, const std::vector<long>& order) {
   const long n = x.size(), s1 = dims[0], s2 = long(dims[0]) * dims[1];
   auto coef = [&](long r, int slot) {
     const int p = M.slot[r][slot];
@@ -64,7 +64,7 @@ void reference_sweep(const StencilMatrix& M, const Eigen::VectorXd& b, Eigen::Ve
   auto at = [&](long r) { return r >= 0 && r < n ? x[r] : 0.0; };
   for (long k = 0; k < n; ++k) {
     const long q = dir > 0 ? k : n - 1 - k;
-    const long r = order.empty() ? q : order[q];
+    const long r = order[q];
     double s = b[r];
     s -= coef(r, 5) * at(r - s2);
     s -= coef(r, 3) * at(r - s1);
@@ -81,51 +81,6 @@ void reference_sweep(const StencilMatrix& M, const Eigen::VectorXd& b, Eigen::Ve
     x[r] += s * (1 / coef(r, 0));
   }
 }
-
-}  // namespace
-
-class GaussSeidel : public ::testing::TestWithParam<Int3> {};
-
-TEST_P(GaussSeidel, InterleavedLinesGiveTheBitsOfRowByRow) {
-  const Int3 dims = GetParam();
-  const StencilMatrix M = random_stencil(dims, 7);
-  const long n = M.A.rows();
-  const Eigen::VectorXd b = normal_vector(n, 3), x0 = normal_vector(n, 30);
-  Eigen::VectorXd x = x0, ref = x0;
-  for (int sweep = 1; sweep <= 3; ++sweep) {
-    const auto res = detail::symmetric_gauss_seidel(M, dims, b.data(), x.data(), 0.0, 1, 0.0);
-    EXPECT_EQ(res.sweeps, 1);
-    reference_sweep(M, b, ref, dims, 1);
-    reference_sweep(M, b, ref, dims, -1);
-    for (long r = 0; r < n; ++r) ASSERT_EQ(x[r], ref[r]) << "sweep " << sweep << ", row " << r;
-    // The residual from the backward sweep's updates is the true one (to round-off).
-    const double truth = (b - M.A * x).norm() / b.norm();
-    EXPECT_NEAR(res.relative_residual, truth, 1e-12 * truth + 1e-15);
-  }
-}
-
-TEST_P(GaussSeidel, ConvergesToTheDirectSolution) {
-  const Int3 dims = GetParam();
-  const StencilMatrix M = random_stencil(dims, 11);
-  const long n = M.A.rows();
-  Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2), x = Eigen::VectorXd::Zero(n);
-  const auto res = detail::symmetric_gauss_seidel(M, dims, b.data(), x.data(), 1e-12, 200);
-  EXPECT_TRUE(res.converged);
-  EXPECT_LE(res.relative_residual, 1e-12);
-  Eigen::SparseMatrix<double> A = M.A;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
-  const Eigen::VectorXd direct = lu.solve(b);
-  EXPECT_LE((x - direct).norm(), 1e-10 * direct.norm());
-}
-
-// Lines not a multiple of the interleaving (4), one-deep and 3-D grids, one line, one plane,
-// lines of one row; two planes (no middle plane) and three.
-INSTANTIATE_TEST_SUITE_P(Grids, GaussSeidel,
-                         ::testing::Values(Int3{6, 1, 9}, Int3{5, 3, 7}, Int3{4, 4, 4},
-                                           Int3{7, 1, 1}, Int3{3, 2, 2}, Int3{5, 6, 1},
-                                           Int3{1, 5, 3}, Int3{4, 3, 2}, Int3{3, 1, 3}));
-
-namespace {
 
 // The two-block order: the planes below the middle one, those above it, then the middle one
 // (all of them in natural order when there are fewer than three planes).
@@ -168,6 +123,8 @@ std::vector<detail::GaussSeidelResult> two_block(const std::vector<StencilMatrix
 
 }  // namespace
 
+class GaussSeidel : public ::testing::TestWithParam<Int3> {};
+
 TEST_P(GaussSeidel, TwoBlocksGiveTheBitsOfTheirOrderOfRows) {
   const Int3 dims = GetParam();
   const StencilMatrix M = random_stencil(dims, 5);
@@ -188,6 +145,13 @@ TEST_P(GaussSeidel, TwoBlocksGiveTheBitsOfTheirOrderOfRows) {
     EXPECT_NEAR(res[0].relative_residual, truth, 1e-12 * truth + 1e-15);
   }
 }
+
+// Lines not a multiple of the interleaving (4), one-deep and 3-D grids, one line, one plane,
+// lines of one row; two planes (no middle plane) and three.
+INSTANTIATE_TEST_SUITE_P(Grids, GaussSeidel,
+                         ::testing::Values(Int3{6, 1, 9}, Int3{5, 3, 7}, Int3{4, 4, 4},
+                                           Int3{7, 1, 1}, Int3{3, 2, 2}, Int3{5, 6, 1},
+                                           Int3{1, 5, 3}, Int3{4, 3, 2}, Int3{3, 1, 3}));
 
 // Several systems at once (they leave at different sweeps): each as if solved alone, the
 // same bits on one thread and two, and the direct solution.
