@@ -63,10 +63,10 @@ struct TwoBlockWork {                           // a system's shared work space
   std::array<std::array<double, 3>, 3> sums{};  // per kind of sum: the L, U and M shares
 };
 struct TwoBlockSystem {
-  const StencilRows* rows;
-  const double* b;
-  double* x;
-  TwoBlockWork* work;
+  const StencilRows* rows = nullptr;
+  const double* b = nullptr;
+  double* x = nullptr;
+  TwoBlockWork* work = nullptr;
   GaussSeidelResult result{};
   bool done = false;
 };
