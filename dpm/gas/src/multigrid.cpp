@@ -49,6 +49,7 @@ struct SolveTeam {
   int turn = 0;  // this thread's count of sums, mod 2
 
   // `on` must be false inside `omp single`: a barrier must be reached by the whole team.
+  // (An `omp single nowait` is followed by barrier->wait(), not libgomp's barrier.)
   template <class F>
   void share(long n, F&& body) {
 #ifdef _OPENMP
@@ -249,11 +250,12 @@ void MultigridCg::vcycle(int l, SolveTeam& team) {
   double* x = L.x();
   if (l + 1 == levels_) {
     if (team.on) {  // only when coarsening stopped at or above kLevelParallelMin cells
-#pragma omp single
+#pragma omp single nowait
       {
         SolveTeam alone{false, team.parts};
         vcycle(l, alone);
       }
+      team.barrier->wait();
       return;
     }
     const long n = static_cast<long>(L.cells);
@@ -298,11 +300,12 @@ void MultigridCg::vcycle(int l, SolveTeam& team) {
   });
   if (team.on && static_cast<long>(C.cells) < kLevelParallelMin) {
     // The rest of the cycle on one thread: there a barrier costs more than a half share.
-#pragma omp single
+#pragma omp single nowait
     {
       SolveTeam alone{false, team.parts};
       vcycle(l + 1, alone);
     }
+    team.barrier->wait();
   } else {
     vcycle(l + 1, team);
   }
