@@ -47,7 +47,7 @@ inline __attribute__((always_inline)) Group load(const double* p) {
 }
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) void factor_columns(
-    const BandMatrix& a, long slot, double* L, double* inv_pivot) {
+    const BandMatrix& a, long slot, double* L) {
   const long n = padded(a.n), w = a.w;
   auto fill = [&](long j) {  // column j's entries of the matrix into its slot
     double* c = L + j * slot;
@@ -66,7 +66,6 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void factor_columns
     const double own = j < a.n && a.diag[j] > 0 ? a.diag[j] : 1.0;  // (padding: 1)
     const double pivot = c[0] > 1e-12 * own ? c[0] : own;
     const double inv = 1 / std::sqrt(pivot);
-    inv_pivot[j] = inv;
     c[0] = pivot * inv;
     for (long k = 1; k <= w; ++k) c[k] *= inv;
   };
@@ -104,24 +103,30 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void factor_columns
   }
 }
 
-// The solves go by blocks of kGroup columns: the block's own triangle first (short scalar
-// chains), then what it gives to or takes from the rows below it as kGroup-wide products, so
-// the long chain of dependence of a column-by-column solve is broken into independent work.
-// Blocks are whole: the factor is padded to a multiple of kGroup columns with identity rows.
+// The solves go by blocks of kGroup columns: the block's own triangle first, then what it
+// gives to or takes from the rows below it as kGroup-wide products, so the long chain of
+// dependence of a column-by-column solve is broken into independent work. The triangle T (the
+// block's kGroup x kGroup part of L) is applied as the product with its inverse, kept from
+// the factorisation: eight products added in a tree, where substitution row by row was a
+// chain of eight dependent steps through memory that took ~40 % of the solves' time. Blocks
+// are whole: the factor is padded to a multiple of kGroup columns with identity rows.
 
-// L y = z: the block's y, then the rows below lose L(rows, block) y (a product of the
-// block's columns with y, accumulated in registers group by group).
+// v = sum_p x[p] M[:, p], M a block's kGroup x kGroup matrix by columns, summed as
+// ((0 + 1) + (2 + 3)) + ((4 + 5) + (6 + 7)).
+inline __attribute__((always_inline)) Group product(const double* M, const Group& x) {
+  Group t[kGroup];
+  for (long p = 0; p < kGroup; ++p) t[p] = x[p] * load(M + kGroup * p);
+  return ((t[0] + t[1]) + (t[2] + t[3])) + ((t[4] + t[5]) + (t[6] + t[7]));
+}
+
+// L y = z: the block's y = T^-1 z, then the rows below lose L(rows, block) y (a product of
+// the block's columns with y, accumulated in registers group by group).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void forward_blocks(
-    const double* L, long slot, const double* inv_pivot, long n, long w, double* z) {
+    const double* L, long slot, const double* inverse, long n, long w, double* z) {
   const long below = (w + kGroup - 1) / kGroup;  // groups of rows a block reaches below it
   for (long j0 = 0; j0 < n; j0 += kGroup) {
-    double y[kGroup];
-    for (long q = 0; q < kGroup; ++q) {
-      y[q] = z[j0 + q] * inv_pivot[j0 + q];
-      const double* c = L + (j0 + q) * slot;
-      for (long r = q + 1; r < kGroup; ++r) z[j0 + r] -= c[r - q] * y[q];
-    }
-    for (long q = 0; q < kGroup; ++q) z[j0 + q] = y[q];
+    const Group y = product(inverse + kGroup * j0, load(z + j0));
+    std::memcpy(z + j0, &y, sizeof y);
     for (long g = 0; g < below; ++g) {
       double* row = z + j0 + kGroup * (g + 1);
       Group acc = load(row);
@@ -150,10 +155,9 @@ inline __attribute__((always_inline)) Group horizontal_sums(const Group (&v)[kGr
 }
 
 // L^T z = y: each column of the block takes its dot product with the z below the block
-// (kGroup partial sums, added by horizontal_sums), then the block's own triangle, from its
-// last row up.
+// (kGroup partial sums, added by horizontal_sums), then the block's z = T^-T (y - those).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void backward_blocks(
-    const double* L, long slot, const double* inv_pivot, long n, long w, double* z) {
+    const double* L, long slot, const double* inverse_t, long n, long w, double* z) {
   const long below = (w + kGroup - 1) / kGroup;
   for (long j0 = n - kGroup; j0 >= 0; j0 -= kGroup) {
     Group acc[kGroup];
@@ -163,16 +167,28 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void backward_block
         acc[q] +=
             load(L + (j0 + q) * slot + kGroup * (g + 1) - q) * load(z + j0 + kGroup * (g + 1));
     }
-    const Group d = horizontal_sums(acc);
-    // The triangle by columns: each z found is taken off the rows above it at once, so the
-    // chain of dependence is one product and one difference per row.
-    double s[kGroup];
-    for (long q = 0; q < kGroup; ++q) s[q] = z[j0 + q] - d[q];
-    for (long q = kGroup - 1; q >= 0; --q) {
-      const double zq = s[q] * inv_pivot[j0 + q];
-      z[j0 + q] = zq;
-      for (long p = 0; p < q; ++p) s[p] -= L[(j0 + p) * slot + (q - p)] * zq;
+    const Group x = product(inverse_t + kGroup * j0, load(z + j0) - horizontal_sums(acc));
+    std::memcpy(z + j0, &x, sizeof x);
+  }
+}
+
+// Each block's T^-1 (by columns, at inverse + kGroup j0) and T^-T (at inverse_t + kGroup j0),
+// by substitution on the unit vectors.
+void invert_blocks(const double* L, long slot, long n, double* inverse, double* inverse_t) {
+  for (long j0 = 0; j0 < n; j0 += kGroup) {
+    auto T = [&](long q, long p) { return L[(j0 + p) * slot + (q - p)]; };  // q >= p
+    double* inv = inverse + kGroup * j0;
+    for (long p = 0; p < kGroup; ++p) {  // column p of T^-1: T x = e_p
+      double* x = inv + kGroup * p;
+      for (long q = 0; q < kGroup; ++q) {
+        double s = q == p ? 1.0 : 0.0;
+        for (long r = 0; r < q; ++r) s -= T(q, r) * x[r];
+        x[q] = s / T(q, q);
+      }
     }
+    double* inv_t = inverse_t + kGroup * j0;
+    for (long p = 0; p < kGroup; ++p)
+      for (long q = 0; q < kGroup; ++q) inv_t[kGroup * p + q] = inv[kGroup * q + p];
   }
 }
 
@@ -190,8 +206,10 @@ void BandFactor::factor(const BandMatrix& a) {
   storage_.resize(columns * slot_ + 8);
   L_ = storage_.data();
   while (reinterpret_cast<std::uintptr_t>(L_) % 64) ++L_;
-  inv_pivot_.resize(columns);
-  factor_columns(a, slot_, L_, inv_pivot_.data());
+  factor_columns(a, slot_, L_);
+  inverse_.resize(columns * kGroup);
+  inverse_t_.resize(columns * kGroup);
+  invert_blocks(L_, slot_, columns, inverse_.data(), inverse_t_.data());
 }
 
 long BandFactor::vector_size(long n, long w) {
@@ -199,11 +217,11 @@ long BandFactor::vector_size(long n, long w) {
 }
 
 void BandFactor::forward(double* z) const {
-  forward_blocks(L_, slot_, inv_pivot_.data(), padded(n_), w_, z);
+  forward_blocks(L_, slot_, inverse_.data(), padded(n_), w_, z);
 }
 
 void BandFactor::backward(double* z) const {
-  backward_blocks(L_, slot_, inv_pivot_.data(), padded(n_), w_, z);
+  backward_blocks(L_, slot_, inverse_t_.data(), padded(n_), w_, z);
 }
 
 }  // namespace sfb::dpm::detail

@@ -36,8 +36,10 @@ class BandFactor {
   long n_ = 0, w_ = 0, slot_ = 0;
   // Column j at L_ + j slot_: L(j + k, j) for k = 0 .. w, then zeros (also past row n).
   std::vector<double> storage_;
-  double* L_ = nullptr;            // storage_'s first cache-line boundary
-  std::vector<double> inv_pivot_;  // 1 / L(j, j)
+  double* L_ = nullptr;  // storage_'s first cache-line boundary
+  // Per block of 8 columns, the inverse of its 8 x 8 triangle of L and that inverse's
+  // transpose, each by columns (the solves' substitution within a block as a product).
+  std::vector<double> inverse_, inverse_t_;
 };
 
 }  // namespace sfb::dpm::detail
