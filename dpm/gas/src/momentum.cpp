@@ -26,7 +26,7 @@ std::array<int, 3> GasSolver::Impl::solve_momentum() {
     for (int a = 0; a < 3; ++a)
       if (has_unknowns[a])
         systems[k++] = {&momentum_rows[a], momentum_rhs[a].data(), s.velocity[a].data(),
-                        &momentum_gauss_seidel[a]};
+                        &momentum_gs_work[a]};
     detail::two_block_gauss_seidel(std::span(systems.data(), k), opt.momentum_tolerance, max_sweeps,
                                    barrier);
 #pragma omp master

@@ -65,7 +65,8 @@ struct GasSolver::Impl {
   std::array<detail::StencilRows, 3> momentum_rows;
   std::array<detail::StencilMatrix, 3> momentum;
   std::array<Eigen::VectorXd, 3> momentum_rhs;
-  std::array<detail::TwoBlockWork, 3> momentum_gauss_seidel;
+  // The Gauss-Seidel's work space per axis (padded u and updates, the threads' partial sums).
+  std::array<detail::TwoBlockWork, 3> momentum_gs_work;
   std::array<MomentumKrylov, 3> momentum_solver;
   detail::StencilMatrix pressure;
   Eigen::VectorXd pressure_rhs, pressure_correction;
