@@ -9,6 +9,7 @@
 #include "config_text.hpp"
 #include "sfb/core/config.hpp"
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb::config {
 namespace {
@@ -654,6 +655,7 @@ Document parse(std::string_view text, const std::string& file) {
 }
 
 Document parse_file(const std::string& path) {
+  record_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the file for reading");
   std::ostringstream text;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb {
 namespace {
@@ -91,6 +92,7 @@ TextTable read_text_table(std::istream& in, const std::string& file) {
 }
 
 TextTable read_text_table_file(const std::string& path) {
+  record_input_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the file for reading");
   return read_text_table(in, path);

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb::imaging {
 namespace {
@@ -77,6 +78,7 @@ LoadedImage read_image_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path, "", "cannot open the file (expected an image file)");
+  record_input_file(path);
   cv::Mat m;
   try {
     m = cv::imread(path, cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);

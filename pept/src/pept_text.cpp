@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb::pept {
 namespace {
@@ -49,6 +50,7 @@ PeptText read_pept_text(const std::string& path) {
   std::ifstream file_in;
   std::istream* in = &std::cin;
   if (path != "-") {
+    record_input_file(path);
     file_in.open(path);
     if (!file_in) throw InputError(path, "", "cannot open the file for reading");
     in = &file_in;

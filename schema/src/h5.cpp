@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb::schema {
 
@@ -397,6 +398,7 @@ SFB_INSTANTIATE(std::uint64_t)
 // ---- File ----
 
 File File::open_read(const std::string& path) {
+  record_input_file(path);
   quiet_hdf5_errors();
   const htri_t is_h5 = H5Fis_hdf5(path.c_str());
   if (is_h5 < 0) throw InputError(path, "", "cannot open the file (missing or unreadable)");

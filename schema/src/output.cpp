@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 #include "sfb/schema/write.hpp"
 #include "sfb/version.hpp"
 
@@ -37,8 +38,15 @@ void write_header(const Group& root, const Provenance& p) {
 }  // namespace
 
 void check_can_write(const std::string& path, bool force) {
-  if (!force && std::filesystem::exists(path))
-    throw InputError(path, "", "exists already; pass --force to replace it");
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    // Not even with --force: the run would replace what it reads, or a device or folder.
+    if (is_input_file(path))
+      throw InputError(path, "", "is an input of this run; write the output to another file");
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw InputError(path, "", "exists and is not a regular file; expected a file to write");
+    if (!force) throw InputError(path, "", "exists already; pass --force to replace it");
+  }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw InputError(
@@ -68,6 +76,12 @@ OutputFile::~OutputFile() {
 void OutputFile::commit() {
   file_.flush();
   file_.close();
+  // An input read after the output was opened is checked here, before the rename replaces it.
+  if (is_input_file(path_)) {
+    std::remove(partial_.c_str());
+    committed_ = true;  // nothing left to remove
+    throw InputError(path_, "", "is an input of this run; write the output to another file");
+  }
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
   if (ec) throw RuntimeError(partial_ + ": cannot rename to " + path_ + ": " + ec.message());

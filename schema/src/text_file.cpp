@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 
 namespace sfb::schema {
 
@@ -19,6 +20,10 @@ void write_text_atomically(const std::string& path, const std::string& text) {
       std::remove(partial.c_str());
       throw RuntimeError(partial + ": cannot write the file");
     }
+  }
+  if (is_input_file(path)) {  // read after check_can_write looked
+    std::remove(partial.c_str());
+    throw InputError(path, "", "is an input of this run; write the output to another file");
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);

@@ -113,6 +113,30 @@ TEST(OutputFile, RefusesToOverwriteWithoutForce) {
   EXPECT_THROW(OutputFile(temp_path("no/such/dir.h5"), true, kProvenance), sfb::InputError);
 }
 
+// An output that is one of the run's inputs, or a folder, is refused even with --force: at the
+// start if the input was read before, else at commit(), which then leaves the input intact.
+TEST(OutputFile, NeverReplacesAnInputOrAFolder) {
+  const std::string read_first = temp_path("read_first.h5"), read_later = temp_path("later.h5");
+  for (const std::string& p : {read_first, read_later}) {
+    OutputFile out(p, true, kProvenance);
+    out.commit();
+  }
+  File::open_read(read_first);
+  EXPECT_THROW(OutputFile(read_first, true, kProvenance), sfb::InputError);
+  const auto size = fs::file_size(read_later);
+  {
+    OutputFile out(read_later, true, kProvenance);
+    out.group("more").set_attr("x", std::string("y"));
+    File::open_read(read_later);
+    EXPECT_THROW(out.commit(), sfb::InputError);
+  }
+  EXPECT_EQ(size, fs::file_size(read_later));
+  EXPECT_FALSE(fs::exists(read_later + ".partial"));
+  fs::create_directories(temp_path("a_folder"));
+  EXPECT_THROW(OutputFile(temp_path("a_folder"), true, kProvenance), sfb::InputError);
+  EXPECT_THROW(File::open_read(temp_path("a_folder")), sfb::InputError);
+}
+
 TEST(OutputFile, UncommittedLeavesNothingBehind) {
   const std::string p = temp_path("uncommitted.h5");
   fs::remove(p);

@@ -8,6 +8,7 @@
 
 #include "sfb/core/config.hpp"
 #include "sfb/core/error.hpp"
+#include "sfb/core/input_files.hpp"
 #include "sfb/dpm/gas/solver.hpp"
 
 namespace sfb::dpm {
@@ -242,6 +243,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
 }
 
 Scene load_scene(const std::string& path) {
+  record_input_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the scene file");
   std::stringstream text;

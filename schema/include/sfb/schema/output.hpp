@@ -43,7 +43,8 @@ class OutputFile {
   bool committed_ = false;
 };
 
-// Throws InputError if `path` exists and `force` is not given.
+// Throws InputError if `path` is one of the run's inputs or not a regular file (even with
+// `force`), or exists and `force` is not given, or its folder does not exist.
 void check_can_write(const std::string& path, bool force);
 
 }  // namespace sfb::schema

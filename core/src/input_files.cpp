@@ -1,0 +1,34 @@
+#include "sfb/core/input_files.hpp"
+
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+#include "sfb/core/error.hpp"
+
+namespace sfb {
+namespace {
+
+std::mutex g_mutex;
+std::vector<std::string> g_inputs;
+
+}  // namespace
+
+void record_input_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a folder; expected a file");
+  const std::lock_guard<std::mutex> lock(g_mutex);
+  g_inputs.push_back(path);
+}
+
+bool is_input_file(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(g_mutex);
+  for (const std::string& input : g_inputs) {
+    std::error_code ec;  // a file that is gone, or cannot be checked, is not the same file
+    if (std::filesystem::equivalent(input, path, ec)) return true;
+  }
+  return false;
+}
+
+}  // namespace sfb
