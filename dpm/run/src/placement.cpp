@@ -142,9 +142,28 @@ void from_file(const Scene& s, const std::vector<Sphere>& spheres, ParticleState
   }
 }
 
+// Before any sphere is drawn: at their smallest sizes the spheres must fit the placement
+// region at the densest packing (pi / sqrt(18)), else no method can place them.
+void check_region_volume(const Scene& s) {
+  const PlacementSpec& pl = s.placement;
+  double solid = 0, count = 0;
+  for (const SpeciesSpec& sp : s.species) {
+    solid +=
+        static_cast<double>(sp.count) * M_PI / 6 * std::pow(sp.diameter - 3 * sp.diameter_sigma, 3);
+    count += static_cast<double>(sp.count);
+  }
+  const Vec3 extent = pl.upper - pl.lower;
+  if (solid > 0.74048 * extent.x * extent.y * extent.z)
+    throw InputError(s.file, "[placement]",
+                     "the " + std::to_string(static_cast<long long>(count)) +
+                         " particles do not fit the placement region even at the densest "
+                         "packing; enlarge it (upper) or reduce the count");
+}
+
 }  // namespace
 
 ParticleState place_particles(const Scene& scene) {
+  if (scene.placement.method != PlacementSpec::Method::kFile) check_region_volume(scene);
   std::mt19937_64 rng(scene.seed);
   const std::vector<Sphere> spheres = draw_sizes(scene, rng);
   ParticleState p;

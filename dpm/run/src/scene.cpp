@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +19,8 @@ using config::Range;
 using config::Reader;
 using D = config::Dimension;
 
+constexpr double kDensestPacking = 0.74048;   // pi / sqrt(18): no packing of spheres is denser
+constexpr double kMaxParticles = 2147483647;  // particle indices are 32-bit
 constexpr const char* kWallKeys[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 
 Vec3 vec3(const Reader& r, std::string_view key, D dim) {
@@ -37,15 +40,30 @@ void read_species(const Reader& top, Scene& s) {
     sp.diameter_sigma = r.quantity("diameter_sigma", D::kLength, 0.0, Range::non_negative());
     if (r.has("count") == r.has("mass"))
       r.fail("count", "expected exactly one of `count` or `mass` (the bed mass)");
+    const char* amount = r.has("count") ? "count" : "mass";
+    double count = 0;
     if (r.has("count")) {
-      sp.count = r.integer("count", Range::positive());
+      count = static_cast<double>(r.integer("count", Range::positive()));
     } else {
       const double mass = r.quantity("mass", D::kMass, Range::positive());
-      const double one = sp.density * M_PI / 6 * std::pow(sp.diameter, 3);
-      sp.count = std::llround(mass / one);
+      count = std::round(mass / (sp.density * M_PI / 6 * std::pow(sp.diameter, 3)));
     }
     if (sp.diameter_sigma >= sp.diameter / 3)
       r.fail("diameter_sigma", "expected sigma < diameter / 3 (no negative sizes)");
+    // Refused before any sphere is drawn (an absurd count would only exhaust the memory): even
+    // at their smallest size the spheres must fit the domain at the densest packing, pi/sqrt(18).
+    const double d_min = sp.diameter - 3 * sp.diameter_sigma;
+    const double room = kDensestPacking * s.size.x * s.size.y * s.size.z;
+    const double fit = std::min(kMaxParticles, std::floor(room / (M_PI / 6 * std::pow(d_min, 3))));
+    if (count > fit) {
+      char message[160];
+      std::snprintf(message, sizeof message,
+                    "expected at most %.6g particles (no more fit the domain, even at the "
+                    "densest packing), got %.6g",
+                    fit, count);
+      r.fail(amount, message);
+    }
+    sp.count = static_cast<std::int64_t>(count);
     s.species.push_back(sp);
   }
 }

@@ -110,6 +110,12 @@ TEST(Scene, RefusesWithFileLineAndKey) {
   EXPECT_NE(error_of(replace(kSmall, "\"soft\"", "\"sticky\"")).find("soft"), std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "count = 100", "count = 100000")).find("fit"),
             std::string::npos);
+  // Absurd amounts are refused at their key before a sphere is drawn, not after exhausting
+  // the memory.
+  const std::string huge = error_of(replace(kSmall, "count = 100", "count = 1000000000000"));
+  EXPECT_NE(huge.find("line 19, column 9: key 'count'"), std::string::npos) << huge;
+  EXPECT_NE(error_of(replace(kSmall, "count = 100", "mass = \"1e9 kg\"")).find("key 'mass'"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "\"aluminium\"\nx_max", "\"steel\"\nx_max")).find("steel"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "gas = false", "gas = true")).find("cells"),
