@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
   app.add_option("--spout-x", o.spout, "Spout channel x_min x_max [m] (default: injection range)")
       ->expected(2);
   app.add_option("--peak-rate", o.analysis.peak_rate,
-                 "Growth rate [m3/s] splitting constant from peak growth (default: from the data)");
+                 "Growth rate [m3/s] splitting constant from peak growth (default: from the data)")
+      ->check(apps::kPositive);
   app.add_option("--psd-bins", o.analysis.psd_bins, "Bins of the PSD histograms")
       ->default_str("30")
       ->check(CLI::Range(1, 100000));

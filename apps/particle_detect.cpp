@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
   app.add_option("--eps-max", o.eps_max,
                  "Maximum eps_3D (2.14); default from --packed-height or 1");
   app.add_option("--flicker-window", o.flicker_window,
-                 "n of the local time average <I> over 2n+1 frames (2.6); default all frames");
+                 "n of the local time average <I> over 2n+1 frames (2.6); default all frames")
+      ->check(apps::kNonNegative);
   app.add_flag("--no-temporal-correction", o.no_temporal, "Do not correct lamp flicker");
   app.add_option("--calibrate", o.calibrate,
                  "Frames of a bed with all particles in view (a stagnant bed) to calibrate I_T");

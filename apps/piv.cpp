@@ -174,7 +174,8 @@ int main(int argc, char** argv) {
   app.add_option("--window", o.windows, "Area size per pass, e.g. 64,32 (pixels)")
       ->default_str("32");
   app.add_option("--passes", o.passes,
-                 "Number of passes (repeats the last --window); default 2 for one size");
+                 "Number of passes (repeats the last --window); default 2 for one size")
+      ->check(CLI::Range(1, 100));
   app.add_option("--overlap", o.overlap, "Overlap of neighbouring areas")->default_str("0.5");
   app.add_flag("--deform", o.deform, "Window deformation in the passes after the first");
   app.add_option("--validation", o.validation, "median | normalised | none")->default_str("median");

@@ -116,18 +116,25 @@ int main(int argc, char** argv) {
                  "FILE.h5:/observables/NAME")
       ->required();
   app.add_option("-o,--output", o.output, "HDF5 file to write (/measurements/spectra)")->required();
-  app.add_option("--rate", o.rate, "Sample rate [Hz] (one-column input; else checked)");
+  app.add_option("--rate", o.rate, "Sample rate [Hz] (one-column input; else checked)")
+      ->check(apps::kPositive);
   app.add_option("--column", o.signal.value_column,
-                 "Value column of text input (1-based; default last)");
+                 "Value column of text input (1-based; default last)")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--unit", o.signal.unit, "Unit of text input values")->default_str("Pa");
-  app.add_option("--skip", o.skip, "Seconds to drop at the start (start-up period)");
-  app.add_option("--fmin", o.fmin, "Lowest frequency reported [Hz]");
-  app.add_option("--fmax", o.fmax, "Highest frequency reported [Hz] (default Nyquist)");
-  app.add_option("--bin-width", o.bin_width, "Rescale: sum bins into bins of this width [Hz]");
+  app.add_option("--skip", o.skip, "Seconds to drop at the start (start-up period)")
+      ->check(apps::kNonNegative);
+  app.add_option("--fmin", o.fmin, "Lowest frequency reported [Hz]")->check(apps::kNonNegative);
+  app.add_option("--fmax", o.fmax, "Highest frequency reported [Hz] (default Nyquist)")
+      ->check(apps::kPositive);
+  app.add_option("--bin-width", o.bin_width, "Rescale: sum bins into bins of this width [Hz]")
+      ->check(apps::kPositive);
   app.add_option("--rescale-to", o.rescale_to,
-                 "Rescale to the bins of a record of this length [s] (thesis Fig. 2.12)");
+                 "Rescale to the bins of a record of this length [s] (thesis Fig. 2.12)")
+      ->check(apps::kPositive);
   app.add_option("--segment", o.segment,
-                 "Welch/Bartlett averaging over segments of this length [s]");
+                 "Welch/Bartlett averaging over segments of this length [s]")
+      ->check(apps::kPositive);
   app.add_option("--overlap", o.overlap, "Segment overlap fraction (default 0.5 hann, 0 rect)");
   app.add_option("--window", o.window, "Segment window: rect | hann")->default_str("rect");
   app.add_option("--plot", o.plot, "Also write a PNG plot of the spectrum");

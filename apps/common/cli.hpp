@@ -15,6 +15,10 @@ struct CommonOptions {
   bool force = false;
 };
 
+// Option checks with plain messages (CLI11's own ranges print their bounds in full): a number
+// > 0, and a number >= 0.
+extern const CLI::Validator kPositive, kNonNegative;
+
 // Adds --version, --quiet and (when the tool writes files) --force.
 void add_common_options(CLI::App& app, CommonOptions& opts, bool writes_files = true);
 

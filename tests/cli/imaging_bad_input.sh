@@ -27,6 +27,7 @@ echo "not hdf5" >"$dir/fake.h5"
 expect piv 2 "f_2.pgm: expected a 64x64 image" -- "$dir/sizes/*.pgm" -o "$dir/out.h5" --rate 10
 expect piv 2 "frame 3 is missing" -- "$dir/gap/*.pgm" -o "$dir/out.h5" --rate 10
 expect piv 2 "expected at least two frames" -- "$dir/one/*.pgm" -o "$dir/out.h5" --rate 10
+expect piv 2 "passes: Value 0 not in range 1 to 100" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --rate 10 --passes 0
 expect piv 2 "f_2.pgm: expected an image OpenCV can read" -- "$dir/bad/*.pgm" -o "$dir/out.h5" --rate 10
 expect piv 2 "no image file matches" -- "$dir/none/*.png" -o "$dir/out.h5" --rate 10
 expect piv 2 "needs --rate or --dt" -- "$dir/pair/*.pgm" -o "$dir/out.h5"
@@ -38,6 +39,9 @@ expect piv 2 "--density" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --rate 10 --flux 
 expect piv 2 "required" -- "$dir/pair/*.pgm"
 expect piv 0 "" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --rate 10 --window 32
 expect particle-detect 2 "expected a threshold" -- "$dir/pair/*.pgm" -o "$dir/out.h5"
+expect particle-detect 2 "ct: expected a finite number" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --threshold 100 --ct nan
+expect particle-detect 2 "threshold: expected a finite number" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --threshold inf
+expect particle-detect 2 "flicker-window: expected a non-negative" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --threshold 100 --flicker-window -2
 expect particle-detect 2 "f_2.pgm: expected a 64x64 image" -- "$dir/sizes/*.pgm" -o "$dir/out.h5" --threshold 100
 expect particle-detect 2 "frame 3 is missing" -- "$dir/gap/*.pgm" -o "$dir/out.h5" --threshold 100
 expect particle-detect 2 "white.pgm: expected white-sheet frames" -- "$dir/pair/*.pgm" -o "$dir/out.h5" --threshold 100 --white "$dir/white.pgm"

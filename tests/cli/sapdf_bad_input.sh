@@ -29,6 +29,13 @@ expect 2 "skipping" -- "$dir/good.csv" -o "$dir/out.h5" --skip 10
 expect 2 "one of the two" -- "$dir/good.csv" -o "$dir/out.h5" --bin-width 1 --rescale-to 1
 expect 2 "window" -- "$dir/good.csv" -o "$dir/out.h5" --segment 0.05 --window kaiser
 expect 2 "required" -- "$dir/good.csv"
+# Option values out of range or not finite are refused, not taken as the default.
+expect 2 "rate: expected a positive number, got '0'" -- "$dir/onecol.txt" -o "$dir/out.h5" --rate 0
+expect 2 "rescale-to: expected a positive number" -- "$dir/good.csv" -o "$dir/out.h5" --rescale-to -7
+expect 2 "fmax: expected a positive number" -- "$dir/good.csv" -o "$dir/out.h5" --fmax -5
+expect 2 "column" -- "$dir/good.csv" -o "$dir/out.h5" --column 0
+expect 2 "skip: expected a finite number, got 'inf'" -- "$dir/good.csv" -o "$dir/out.h5" --overlap 0.2 --skip inf
+expect 2 "overlap: expected a finite number, got 'nan'" -- "$dir/good.csv" -o "$dir/out.h5" --overlap nan
 expect 2 "no/such/dir" -- "$dir/good.csv" -o "$dir/no/such/dir/out.h5"
 expect 0 "" -- "$dir/onecol.txt" -o "$dir/out.h5" --rate 100
 # An existing result is not replaced without --force, and is left intact.
