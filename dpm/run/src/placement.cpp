@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "sfb/core/error.hpp"
@@ -76,19 +77,49 @@ void lattice(const Scene& s, const std::vector<Sphere>& spheres, std::mt19937_64
   }
 }
 
+// Cells of at least the largest diameter over a box, for the overlap tests: spheres that touch
+// lie in the same or neighbouring cells.
+class SphereGrid {
+ public:
+  SphereGrid(Vec3 lower, Vec3 upper, double r_max) : lower_(lower), extent_(upper - lower) {
+    for (int k = 0; k < 3; ++k) n_[k] = std::max(1, static_cast<int>(extent_[k] / (2 * r_max)));
+    cells_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
+  }
+  void add(Vec3 x, std::int32_t i) { cells_[index(x)].push_back(i); }
+  // Whether f(j) holds for a sphere j added in x's cell or a neighbouring one.
+  template <class F>
+  bool any_near(Vec3 x, F f) const {
+    int c[3];
+    for (int k = 0; k < 3; ++k) c[k] = cell(x, k);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int a = c[0] + dx, b = c[1] + dy, e = c[2] + dz;
+          if (a < 0 || b < 0 || e < 0 || a >= n_[0] || b >= n_[1] || e >= n_[2]) continue;
+          for (std::int32_t j : cells_[(static_cast<std::size_t>(a) * n_[1] + b) * n_[2] + e])
+            if (f(j)) return true;
+        }
+    return false;
+  }
+
+ private:
+  int cell(Vec3 x, int k) const {
+    return std::clamp(static_cast<int>((x[k] - lower_[k]) / extent_[k] * n_[k]), 0, n_[k] - 1);
+  }
+  std::size_t index(Vec3 x) const {
+    return (static_cast<std::size_t>(cell(x, 0)) * n_[1] + cell(x, 1)) * n_[2] + cell(x, 2);
+  }
+  Vec3 lower_, extent_;
+  int n_[3];
+  std::vector<std::vector<std::int32_t>> cells_;
+};
+
 // Random sequential addition with a cell grid for the overlap test; largest spheres first.
 void random(const Scene& s, std::vector<Sphere> spheres, std::mt19937_64& rng, ParticleState& p) {
   const PlacementSpec& pl = s.placement;
   std::stable_sort(spheres.begin(), spheres.end(),
                    [](const Sphere& a, const Sphere& b) { return a.radius > b.radius; });
-  const double r_max = largest_radius(spheres), h = 2 * r_max;
-  int n[3];
-  for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>((pl.upper[k] - pl.lower[k]) / h));
-  std::vector<std::vector<std::int32_t>> cells(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
-  auto cell = [&](Vec3 x, int k) {
-    return std::clamp(static_cast<int>((x[k] - pl.lower[k]) / (pl.upper[k] - pl.lower[k]) * n[k]),
-                      0, n[k] - 1);
-  };
+  SphereGrid grid(pl.lower, pl.upper, largest_radius(spheres));
   constexpr int kTries = 1000;
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const double r = spheres[i].radius;
@@ -97,29 +128,54 @@ void random(const Scene& s, std::vector<Sphere> spheres, std::mt19937_64& rng, P
     bool placed = false;
     for (int t = 0; t < kTries && !placed; ++t) {
       const Vec3 x{ux(rng), uy(rng), uz(rng)};
-      const int cx = cell(x, 0), cy = cell(x, 1), cz = cell(x, 2);
-      bool free = true;
-      for (int dx = -1; dx <= 1 && free; ++dx)
-        for (int dy = -1; dy <= 1 && free; ++dy)
-          for (int dz = -1; dz <= 1 && free; ++dz) {
-            const int a = cx + dx, b = cy + dy, c = cz + dz;
-            if (a < 0 || b < 0 || c < 0 || a >= n[0] || b >= n[1] || c >= n[2]) continue;
-            for (std::int32_t j : cells[(static_cast<std::size_t>(a) * n[1] + b) * n[2] + c]) {
-              const double reach = r + p.radius[static_cast<std::size_t>(j)];
-              if (norm2(p.position[static_cast<std::size_t>(j)] - x) < reach * reach) {
-                free = false;
-                break;
-              }
-            }
-          }
-      if (!free) continue;
-      cells[(static_cast<std::size_t>(cx) * n[1] + cy) * n[2] + cz].push_back(
-          static_cast<std::int32_t>(p.size()));
+      const bool taken = grid.any_near(x, [&](std::int32_t j) {
+        const double reach = r + p.radius[static_cast<std::size_t>(j)];
+        return norm2(p.position[static_cast<std::size_t>(j)] - x) < reach * reach;
+      });
+      if (taken) continue;
+      grid.add(x, static_cast<std::int32_t>(p.size()));
       p.add(static_cast<std::int64_t>(i), x, {}, r, spheres[i].species,
             s.species[static_cast<std::size_t>(spheres[i].species)].density);
       placed = true;
     }
     if (!placed) does_not_fit(s, i, spheres.size());
+  }
+}
+
+// Spheres of a placement file may not overlap: hard spheres not at all (the event search
+// assumes apart pairs), soft ones by no more than kFileOverlap of the smaller diameter (a bed
+// saved from a soft-sphere run keeps its small contact overlaps; a larger one would be blown
+// apart at the first step).
+constexpr double kFileOverlap = 0.1;
+
+void check_file_overlaps(const Scene& s, const TextTable& t, const ParticleState& p) {
+  if (s.collisions == Collisions::kNone || p.size() == 0) return;
+  const double allowed = s.collisions == Collisions::kHard ? 0.0 : kFileOverlap;
+  double r_max = 0;
+  for (const double r : p.radius) r_max = std::max(r_max, r);
+  SphereGrid grid({0, 0, 0}, s.size, r_max);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 x = p.position[i];
+    std::size_t other = 0;
+    double overlap = 0;
+    const bool overlaps = grid.any_near(x, [&](std::int32_t j) {
+      const auto J = static_cast<std::size_t>(j);
+      const double reach = p.radius[i] + p.radius[J];
+      const double depth = reach - std::sqrt(norm2(p.position[J] - x));
+      other = J;
+      overlap = depth / (2 * std::min(p.radius[i], p.radius[J]));
+      return depth > 0 && overlap > allowed;
+    });
+    if (overlaps) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "expected the sphere apart from the one on line %d (they overlap by %.3g %% "
+                    "of the smaller diameter; %s spheres allow %g %%)",
+                    t.line_of_row[other], 100 * overlap, collisions_name(s.collisions),
+                    100 * allowed);
+      throw InputError(s.placement.file, "line " + std::to_string(t.line_of_row[i]), what);
+    }
+    grid.add(x, static_cast<std::int32_t>(i));
   }
 }
 
@@ -140,6 +196,7 @@ void from_file(const Scene& s, const std::vector<Sphere>& spheres, ParticleState
     p.add(static_cast<std::int64_t>(i), x, {}, r, spheres[i].species,
           s.species[static_cast<std::size_t>(spheres[i].species)].density);
   }
+  check_file_overlaps(s, t, p);
 }
 
 // Before any sphere is drawn: at their smallest sizes the spheres must fit the placement

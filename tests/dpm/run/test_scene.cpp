@@ -217,3 +217,28 @@ TEST(Scene, SameSeedSamePlacementOtherSeedOther) {
   Simulation c(other);
   EXPECT_NE(a.particles().radius, c.particles().radius);
 }
+
+// A placement file's spheres may not overlap: hard spheres not at all, soft ones by at most 10 %
+// of the smaller diameter (a saved soft bed keeps its small contact overlaps). The refusal
+// names both lines.
+TEST(Scene, PlacementFileWithOverlappingSpheresIsRefused) {
+  const std::string csv = ::testing::TempDir() + "placement_overlap.csv";
+  auto scene_with = [&](const std::string& rows, const std::string& collisions) {
+    std::ofstream(csv) << "x,y,z\n" << rows;
+    std::string text = replace(kSmall, "count = 100",
+                               "count = 2\n[placement]\nmethod = \"file\"\n"
+                               "file = \"" +
+                                   csv + "\"");
+    return replace(text, "\"soft\"", "\"" + collisions + "\"");
+  };
+  const std::string apart = "0.01,0.0075,0.01\n0.02,0.0075,0.01\n";
+  const std::string same = "0.01,0.0075,0.01\n0.01,0.0075,0.01\n";
+  const std::string touching = "0.01,0.0075,0.01\n0.01237,0.0075,0.01\n";  // 5 % overlap
+  EXPECT_EQ(error_of(scene_with(apart, "hard")), "no error");
+  const std::string dup = error_of(scene_with(same, "soft"));
+  EXPECT_NE(dup.find("line 3: expected the sphere apart from the one on line 2"), std::string::npos)
+      << dup;
+  EXPECT_EQ(error_of(scene_with(touching, "soft")), "no error");
+  EXPECT_NE(error_of(scene_with(touching, "hard")).find("hard spheres allow 0 %"),
+            std::string::npos);
+}
