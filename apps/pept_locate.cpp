@@ -74,11 +74,16 @@ TimedLocate timed_locate(const pept::LorRecording& rec, const pept::LocateOption
   const auto t0 = std::chrono::steady_clock::now();
   TimedLocate t{pept::locate(rec.lors, o), 0};
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (t.result.locations.empty())
+  if (t.result.locations.empty() && rec.lors.size() < o.sample_size)
     throw InputError(rec.source, "",
                      "no location: expected at least " + std::to_string(o.sample_size) +
                          " lines of response (one sample), found " +
                          std::to_string(rec.lors.size()));
+  if (t.result.locations.empty())
+    throw InputError(rec.source, "",
+                     "no location: no sample of " + std::to_string(o.sample_size) +
+                         " lines of response (of " + std::to_string(rec.lors.size()) +
+                         ") meets in a point (parallel lines, or none left within f_opt?)");
   return t;
 }
 

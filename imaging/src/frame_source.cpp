@@ -1,6 +1,9 @@
 #include "sfb/imaging/frame_source.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "sfb/core/error.hpp"
 #include "sfb/imaging/image_files.hpp"
@@ -107,15 +110,27 @@ Image FrameSource::read(std::size_t i) const {
 
 double FrameSource::interval() const {
   if (size() < 2) throw InputError(source_, "", "expected at least two frames, found one");
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!std::isfinite(times_[i]))
+      throw InputError(source_, "frame " + std::to_string(i), "expected a finite frame time");
   const double mean = (times_.back() - times_.front()) / static_cast<double>(size() - 1);
   if (!(mean > 0)) throw InputError(source_, "time", "expected increasing frame times");
-  for (std::size_t i = 1; i < size(); ++i) {
-    const double dt = times_[i] - times_[i - 1];
-    if (std::abs(dt - mean) > kUniformity * mean)
-      throw InputError(source_, "frame " + std::to_string(i),
-                       "expected frames " + std::to_string(mean) + " s apart, found a gap of " +
-                           std::to_string(dt) + " s (a missing frame?)");
-  }
+  // Gaps are judged against the median interval: one odd gap shifts the mean, and the frames
+  // it would then blame are the regular ones.
+  std::vector<double> dt(size() - 1);
+  for (std::size_t i = 1; i < size(); ++i) dt[i - 1] = times_[i] - times_[i - 1];
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double typical = sorted[sorted.size() / 2];
+  for (std::size_t i = 1; i < size(); ++i)
+    if (!(std::abs(dt[i - 1] - typical) <= kUniformity * typical)) {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "expected frames %.6g s apart, found a gap of %.6g s after frame %zu "
+                    "(a missing frame?)",
+                    typical, dt[i - 1], i - 1);
+      throw InputError(source_, "frame " + std::to_string(i), what);
+    }
   return mean;
 }
 

@@ -20,7 +20,9 @@ namespace {
 // OpenCV logs its own warnings for unreadable files; sfb reports them itself.
 void quiet_opencv() {
   static const bool once = [] {
-    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+    // Our messages say what is wrong with a file; OpenCV's own log lines (a truncated image:
+    // "imread_(...): can't read data") would only come before them.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     return true;
   }();
   (void)once;

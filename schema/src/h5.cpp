@@ -417,7 +417,9 @@ File File::create(const std::string& path) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fclose_degree(fapl.id(), H5F_CLOSE_STRONG);
   Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()), H5Fclose);
-  if (!f.valid()) throw RuntimeError(path + ": cannot create the HDF5 file");
+  if (!f.valid())
+    throw InputError(path, "",
+                     "cannot create the HDF5 file (expected a place this user may write)");
   return File(std::move(f), path);
 }
 

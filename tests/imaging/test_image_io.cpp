@@ -106,6 +106,22 @@ TEST(ImageIo, ImagesGroupRoundTrip) {
   EXPECT_DOUBLE_EQ(s.geometry().origin[0], -0.075);
   EXPECT_EQ(s.read(2).pixels, ramp(12, 10, 3000.0f).pixels);
   EXPECT_TRUE(sfb::schema::check_file(file).ok());
+  // One late frame among regular ones is named itself, not the regular frames before it.
+  const std::string late = dir / "late.h5";
+  {
+    sfb::schema::OutputFile out(late, true, {"test", "", {}, std::nullopt});
+    ImageWriter w(out.group("images"), "front", 12, 10, 16, g);
+    for (int t = 0; t < 6; ++t) w.write(t, t < 5 ? 0.01 * t : 0.2, ramp(12, 10, 1000.0f));
+    out.commit();
+  }
+  try {
+    FrameSource::open(late + ":/images/front", {}).interval();
+    ADD_FAILURE() << "a late frame went unnoticed";
+  } catch (const sfb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 5: expected frames 0.01 s apart"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(FrameSource::open(file + ":/images/back", {}), sfb::InputError);
   EXPECT_THROW(FrameSource::open(file, {}), sfb::InputError);  // which camera?
   // The file's frames are 62.5 Hz apart; a contradicting --rate is refused.

@@ -76,7 +76,8 @@ CellFlags::CellFlags(const StaggeredGrid& grid, const GasBoundaries& b) {
         const Int3 ghost{i, j, -1};
         if (section_[index(ghost)] >= 0)
           throw InputError("", "gas inflow section '" + sec.name + "'",
-                           "no overlap with section '" + b.inflow[section_[index(ghost)]].name +
+                           "expected sections that do not overlap; it overlaps section '" +
+                               b.inflow[section_[index(ghost)]].name +
                                "' (both contain the bottom face at x = " + std::to_string(x[0]) +
                                " m, y = " + std::to_string(x[1]) + " m)");
         kind_[index(ghost)] = CellKind::inflow;

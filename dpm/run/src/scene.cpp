@@ -146,12 +146,15 @@ void read_gas(const Reader& top, Scene& s) {
   double fastest = 0;
   for (const InflowSpec& f : g.inflow) fastest = std::max(fastest, f.velocity);
   const double h_z = s.size.z / s.cells[2], courant = fastest * s.flow_dt / h_z;
-  if (courant > 1)
-    r.fail("inflow", "expected a Courant number u dt / h_z <= 1 at the inflow; " +
-                         std::to_string(fastest) + " m/s with dt = " + std::to_string(s.flow_dt) +
-                         " s and h_z = " + std::to_string(h_z) + " m gives " +
-                         std::to_string(courant) + ": shorten [run] flow_time_step to " +
-                         std::to_string(h_z / fastest) + " s or less");
+  if (courant > 1) {
+    char what[240];
+    std::snprintf(what, sizeof what,
+                  "expected a Courant number u dt / h_z <= 1 at the inflow; %.4g m/s with dt = "
+                  "%.4g s and h_z = %.4g m gives %.4g: shorten [run] flow_time_step to %.3g s or "
+                  "less",
+                  fastest, s.flow_dt, h_z, courant, h_z / fastest);
+    r.fail("inflow", what);
+  }
   if (top.has("coupling")) {
     const Reader c = top.table("coupling");
     g.drag =
