@@ -99,6 +99,10 @@ int run_track(const TrackArgs& a, const CommonOptions& common, const std::string
   } else {
     track = *input.track;
   }
+  if (track.size() < 2)  // no velocity, no gap between readings: nothing to track
+    throw InputError(
+        input.source, "",
+        "expected a track of at least 2 positions, found " + std::to_string(track.size()));
   const pept::TrackResult r = pept::process_track(track, settings);
 
   schema::OutputFile out(a.output, common.force, {"pept-process", command_line, {}, std::nullopt});
