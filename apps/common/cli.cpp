@@ -14,17 +14,35 @@ namespace sfb::apps {
 
 namespace {
 
+// Whether the whole of `text` reads as a number (nan and inf included), into v.
+bool read_number(const std::string& text, double& v) {
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0';
+}
+
 CLI::Validator number_check(bool zero_allowed) {
   return CLI::Validator(
       [zero_allowed](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        const bool number = end != text.c_str() && *end == '\0';
-        if (number && (zero_allowed ? v >= 0 : v > 0)) return "";
+        double v = 0;
+        if (read_number(text, v) && (zero_allowed ? v >= 0 : v > 0)) return "";
         return std::string("expected a ") + (zero_allowed ? "non-negative" : "positive") +
                " number, got '" + text + "'";
       },
       zero_allowed ? "NUMBER >= 0" : "NUMBER > 0");
+}
+
+// No option of any tool takes a value that is not finite: `--threshold nan` or `--rate inf`
+// would otherwise pass a tool's own range tests (NaN fails every comparison) and silently give
+// NaN results. Checked on the text of every value given, in the app and its subcommands.
+void refuse_non_finite_numbers(const CLI::App& app) {
+  for (const CLI::Option* option : app.get_options())
+    for (const std::string& text : option->results()) {
+      double v = 0;
+      if (read_number(text, v) && !std::isfinite(v))
+        throw InputError("", option->get_name(), "expected a finite number, got '" + text + "'");
+    }
+  for (const CLI::App* sub : app.get_subcommands()) refuse_non_finite_numbers(*sub);
 }
 
 }  // namespace
@@ -37,24 +55,6 @@ void add_common_options(CLI::App& app, CommonOptions& opts, bool writes_files) {
   app.add_flag("-q,--quiet", opts.quiet, "No progress display on stderr");
   if (writes_files) app.add_flag("-f,--force", opts.force, "Replace existing output files");
 }
-
-namespace {
-
-// No option of any tool takes a value that is not finite: `--threshold nan` or `--rate inf`
-// would otherwise pass a tool's own range tests (NaN fails every comparison) and silently give
-// NaN results. Checked on the text of every value given, in the app and its subcommands.
-void refuse_non_finite_numbers(const CLI::App& app) {
-  for (const CLI::Option* option : app.get_options())
-    for (const std::string& text : option->results()) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (end != text.c_str() && *end == '\0' && !std::isfinite(v))
-        throw InputError("", option->get_name(), "expected a finite number, got '" + text + "'");
-    }
-  for (const CLI::App* sub : app.get_subcommands()) refuse_non_finite_numbers(*sub);
-}
-
-}  // namespace
 
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   const std::string tool = app.get_name();

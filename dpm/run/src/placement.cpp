@@ -78,12 +78,19 @@ void lattice(const Scene& s, const std::vector<Sphere>& spheres, std::mt19937_64
 }
 
 // Cells of at least the largest diameter over a box, for the overlap tests: spheres that touch
-// lie in the same or neighbouring cells.
+// lie in the same or neighbouring cells. Coarser where a fine grid would hold more than ~8
+// cells per sphere (few small spheres in a large box), so its memory follows the spheres.
 class SphereGrid {
  public:
-  SphereGrid(Vec3 lower, Vec3 upper, double r_max) : lower_(lower), extent_(upper - lower) {
+  SphereGrid(Vec3 lower, Vec3 upper, double r_max, std::size_t spheres)
+      : lower_(lower), extent_(upper - lower) {
     for (int k = 0; k < 3; ++k) n_[k] = std::max(1, static_cast<int>(extent_[k] / (2 * r_max)));
-    cells_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
+    auto cells = [&] { return static_cast<double>(n_[0]) * n_[1] * n_[2]; };
+    while (cells() > 8.0 * static_cast<double>(spheres) + 64) {
+      int& widest = *std::max_element(n_, n_ + 3);
+      widest = (widest + 1) / 2;
+    }
+    cells_.resize(static_cast<std::size_t>(cells()));
   }
   void add(Vec3 x, std::int32_t i) { cells_[index(x)].push_back(i); }
   // Whether f(j) holds for a sphere j added in x's cell or a neighbouring one.
@@ -119,7 +126,7 @@ void random(const Scene& s, std::vector<Sphere> spheres, std::mt19937_64& rng, P
   const PlacementSpec& pl = s.placement;
   std::stable_sort(spheres.begin(), spheres.end(),
                    [](const Sphere& a, const Sphere& b) { return a.radius > b.radius; });
-  SphereGrid grid(pl.lower, pl.upper, largest_radius(spheres));
+  SphereGrid grid(pl.lower, pl.upper, largest_radius(spheres), spheres.size());
   constexpr int kTries = 1000;
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const double r = spheres[i].radius;
@@ -153,7 +160,7 @@ void check_file_overlaps(const Scene& s, const TextTable& t, const ParticleState
   const double allowed = s.collisions == Collisions::kHard ? 0.0 : kFileOverlap;
   double r_max = 0;
   for (const double r : p.radius) r_max = std::max(r_max, r);
-  SphereGrid grid({0, 0, 0}, s.size, r_max);
+  SphereGrid grid({0, 0, 0}, s.size, r_max, p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 x = p.position[i];
     std::size_t other = 0;
