@@ -138,6 +138,19 @@ void read_gas(const Reader& top, Scene& s) {
     }
     f.velocity = in.quantity("velocity", D::kVelocity, Range::non_negative());
     f.ramp = in.quantity("ramp", D::kTime, 0.0, Range::non_negative());
+    for (std::size_t k = 0; k < g.inflow.size(); ++k) {  // each bottom face has one section
+      const InflowSpec& e = g.inflow[k];
+      constexpr double kSliver = 1e-9;  // m: round-off of the units, not overlap
+      if (std::min(f.x_max, e.x_max) - std::max(f.x_min, e.x_min) > kSliver &&
+          std::min(f.y_max, e.y_max) - std::max(f.y_min, e.y_min) > kSliver) {
+        char what[160];
+        std::snprintf(what, sizeof what,
+                      "expected sections that do not overlap; it overlaps inflow section %zu "
+                      "(x from %g to %g m)",
+                      k + 1, e.x_min, e.x_max);
+        in.fail("x", what);
+      }
+    }
     g.inflow.push_back(f);
   }
   if (g.inflow.empty()) r.fail("inflow", "expected at least one [[gas.inflow]] section");

@@ -133,6 +133,12 @@ TEST(Scene, RefusesGasKeysWithTheFix) {
       error_of(replace(spout, "velocity = \"20 m/s\"", "velocity = \"80 m/s\""));
   EXPECT_NE(fast.find("Courant number"), std::string::npos) << fast;
   EXPECT_NE(fast.find("flow_time_step"), std::string::npos) << fast;
+  const std::string overlap =
+      error_of(replace(spout, "x = [\"0.02 m\", \"0.03 m\"]", "x = [\"0.015 m\", \"0.03 m\"]"));
+  EXPECT_NE(overlap.find("line 52, column 5: key 'x': expected sections that do not overlap; it "
+                         "overlaps inflow section 1 (x from 0 to 0.02 m)"),
+            std::string::npos)
+      << overlap;
   const std::string wall =
       error_of(replace(spout, "free_slip = [\"y_min\", \"y_max\"]", "free_slip = [\"front\"]"));
   EXPECT_NE(wall.find("free_slip"), std::string::npos) << wall;
