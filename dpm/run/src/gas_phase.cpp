@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "sfb/core/error.hpp"
 #include "sfb/dpm/simulation.hpp"
@@ -13,6 +14,28 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The drag of a flow step is held over the step (thesis 3.5: forces from the gas at the step's
+// start), an explicit update of the slip: v loses c dt / m of it per step, which overshoots and
+// grows once c dt / m > 2 (a particle whose drag relaxation time m / c is below dt / 2: very
+// viscous gas, very small or light particles). Stopped here with the cause, before the growing
+// slip throws the particles into the walls and the contact model is blamed.
+void check_drag_stability(const ParticleState& p, const std::vector<double>& coefficient, double dt,
+                          double t) {
+  std::size_t worst = 0;
+  double most = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (coefficient[i] * p.inv_mass[i] > most) most = coefficient[i] * p.inv_mass[i], worst = i;
+  if (!(most * dt > 2)) return;
+  const Vec3 x = p.position[worst];
+  char what[400];
+  std::snprintf(what, sizeof what,
+                "drag coupling unstable at t = %.6g s: particle %lld at (%.4g, %.4g, %.4g) m "
+                "relaxes to the gas in m/c = %.3g s, less than half the flow step (%.3g s), so "
+                "the slip would grow every step; shorten [run] flow_time_step to %.3g s or less",
+                t, static_cast<long long>(p.id[worst]), x.x, x.y, x.z, 1 / most, dt, 2 / most);
+  throw RuntimeError(what);
 }
 
 StaggeredGrid scene_grid(const Scene& s) {
@@ -111,6 +134,7 @@ GasPhase::GasPhase(const Scene& scene, const ParticleState& particles)
 void GasPhase::step(ParticleState& particles, StageTimes& times) {
   auto t0 = Clock::now();
   coupling_.map(particles, gas_.state(), sources_, mapped_);
+  check_drag_stability(particles, mapped_.coefficient, scene_.flow_dt, report_.time);
   times.mapping.seconds += seconds_since(t0);
   t0 = Clock::now();
   report_ = gas_.step(sources_);

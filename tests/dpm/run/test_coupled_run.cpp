@@ -134,6 +134,22 @@ TEST(CoupledRun, GasLosesWhatTheParticlesGainEveryStep) {
   }
 }
 
+// A drag too strong for the flow step (relaxation time m / c below dt / 2: here a gas 5e5
+// times as viscous as air) stops at once with the cause and the step to use, instead of a
+// slip growing every step until the particles hit the walls and the contact model is blamed.
+TEST(CoupledRun, UnstableDragCouplingStopsWithItsCause) {
+  Simulation sim(
+      parse_scene(replace(kSpout, "[gas]\n", "[gas]\nviscosity = \"10 Pa s\"\n"), "viscous.toml"));
+  try {
+    sim.step();
+    ADD_FAILURE() << "no diagnostic";
+  } catch (const sfb::RuntimeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("drag coupling unstable"), std::string::npos) << what;
+    EXPECT_NE(what.find("shorten [run] flow_time_step"), std::string::npos) << what;
+  }
+}
+
 TEST(CoupledRun, HardSpheresRunCoupledToo) {
   Simulation sim(
       parse_scene(replace(kSpout, "collisions = \"soft\"", "collisions = \"hard\""), "hard.toml"));
