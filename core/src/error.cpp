@@ -1,6 +1,14 @@
 #include "sfb/core/error.hpp"
 
+#include <cstdio>
+
 namespace sfb {
+
+std::string number_text(double value, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+  return buf;
+}
 
 std::string format_location(const std::string& file, const std::string& place,
                             const std::string& message) {

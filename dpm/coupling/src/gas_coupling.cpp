@@ -76,10 +76,13 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   const double v_cell = grid_.cell_volume();
   for (std::size_t c = 0; c < eps.size(); ++c) {
     eps[c] = 1 - eps[c] / v_cell;
-    if (!(eps[c] > 0))
-      throw RuntimeError("coupling: porosity " + std::to_string(eps[c]) + " in cell " +
-                         std::to_string(c) +
-                         ": the particles overfill it (use a larger cube ratio)");
+    if (!(eps[c] > 0)) {
+      const Int3 ijk = grid_.cell_coords(c);
+      throw RuntimeError("coupling: porosity " + number_text(eps[c], 3) + " in cell (" +
+                         std::to_string(ijk[0]) + ", " + std::to_string(ijk[1]) + ", " +
+                         std::to_string(ijk[2]) +
+                         "): the particles overfill it (use a larger cube ratio)");
+    }
   }
   std::array<std::vector<double>, 3>&u = w.u, &beta = w.beta, &beta_v = w.beta_v;
   for (int a = 0; a < 3; ++a) {

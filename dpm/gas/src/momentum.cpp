@@ -59,8 +59,8 @@ int GasSolver::Impl::finish_momentum(int a, const detail::GaussSeidelResult& gs)
                        "-momentum predictor did not converge in " + when() + " after " +
                        std::to_string(gs.sweeps) + " Gauss-Seidel sweeps and " +
                        std::to_string(k.iterations()) + " iterations (relative residual " +
-                       std::to_string(k.error()) + ", tolerance " +
-                       std::to_string(opt.momentum_tolerance) + "); largest residual at " +
+                       number_text(k.error(), 3) + ", tolerance " +
+                       number_text(opt.momentum_tolerance, 3) + "); largest residual at " +
                        where_face(a, grid.face_coords(a, static_cast<std::size_t>(worst))));
   }
   return gs.sweeps + static_cast<int>(k.iterations());

@@ -111,8 +111,8 @@ int GasSolver::Impl::solve_pressure(int corrector, double scale) {
     throw RuntimeError(
         "gas: pressure correction " + std::to_string(corrector) + " did not converge in " + when() +
         " after " + std::to_string(st.iterations) + " iterations: mass residual " +
-        std::to_string(r.lpNorm<1>()) + " kg s-1 (tolerance " + std::to_string(tolerance) +
-        "); largest " + std::to_string(largest) + " kg s-1 in " +
+        number_text(r.lpNorm<1>(), 3) + " kg s-1 (tolerance " + number_text(tolerance, 3) +
+        "); largest " + number_text(largest, 3) + " kg s-1 in " +
         where_cell(grid.cell_coords(static_cast<std::size_t>(worst))));
   }
   close_global_balance();

@@ -112,7 +112,7 @@ GasPhase::GasPhase(const Scene& scene, const ParticleState& particles)
                         return GasSolver(scene_grid(scene), scene_boundaries(scene),
                                          scene_gas(scene), scene_options(scene));
                       })),
-      mapping_(scene_part(scene, "[coupling] kernel",
+      mapping_(scene_part(scene, "[coupling]",
                           [&] {
                             return Mapping(
                                 parse_kernel(scene.gas_spec->kernel, scene.gas_spec->cube_ratio),

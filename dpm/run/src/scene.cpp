@@ -162,8 +162,8 @@ void read_gas(const Reader& top, Scene& s) {
   if (courant > 1) {
     char what[240];
     std::snprintf(what, sizeof what,
-                  "expected a Courant number u dt / h_z <= 1 at the inflow; %.4g m/s with dt = "
-                  "%.4g s and h_z = %.4g m gives %.4g: shorten [run] flow_time_step to %.3g s or "
+                  "expected a Courant number u dt / h_z <= 1 at the inflow; %.6g m/s with dt = "
+                  "%.6g s and h_z = %.6g m gives %.6g: shorten [run] flow_time_step to %.6g s or "
                   "less",
                   fastest, s.flow_dt, h_z, courant, h_z / fastest);
     r.fail("inflow", what);

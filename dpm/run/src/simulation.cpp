@@ -35,7 +35,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
     try {
       species_material_.push_back(table_->material(sp.material));
     } catch (const InputError& e) {
-      throw InputError(scene_.file, "[[species]] " + sp.name + ": material", e.what());
+      throw InputError(scene_.file, "[[species]] " + sp.name, e.what());
     }
   }
   try {
@@ -127,8 +127,8 @@ std::string Simulation::describe() const {
   out += "\n  " + collisions_->describe();
   if (gas_) out += "\n  " + gas_->describe();
   if (droplets_) out += "\n  " + droplets_->describe();
-  out += "\n  flow step " + std::to_string(scene_.flow_dt) + " s, " + std::to_string(total_steps_) +
-         " steps to " + std::to_string(scene_.duration) + " s";
+  out += "\n  flow step " + number_text(scene_.flow_dt) + " s, " + std::to_string(total_steps_) +
+         " steps to " + number_text(scene_.duration) + " s";
   return out;
 }
 

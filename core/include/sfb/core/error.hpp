@@ -23,6 +23,10 @@ class RuntimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A number for a message, in %g form with `digits` significant digits (std::to_string's fixed
+// six decimals print 1e-9 as 0.000000).
+std::string number_text(double value, int digits = 6);
+
 // "file: place: message", leaving out the empty parts.
 std::string format_location(const std::string& file, const std::string& place,
                             const std::string& message);
