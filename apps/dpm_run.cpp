@@ -1,6 +1,7 @@
 // dpm-run: the discrete particle model on a scene file (docs/scenes.md). Writes one HDF5 result
 // in the sfb schema plus its .xdmf2 sidecar; checkpoints on SIGINT/SIGTERM and at the scene's
 // interval; `--restart` continues from the last checkpoint bit for bit.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -46,7 +47,7 @@ std::string set_aside_previous(const Scene& s) {
 std::string status_line(const Simulation& sim, double wall) {
   char buf[160];
   const double rate = wall > 0 ? sim.time() / wall * 3600 : 0;
-  const double eta = rate > 0 ? (sim.scene().duration - sim.time()) / rate * 3600 : 0;
+  const double eta = rate > 0 ? std::max(0.0, sim.scene().duration - sim.time()) / rate * 3600 : 0;
   std::snprintf(buf, sizeof buf,
                 "t = %.4f s, %.0f s wall, %.3g simulated s per wall hour, ETA %.0f s", sim.time(),
                 wall, rate, eta);

@@ -100,11 +100,11 @@ SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box
 }
 
 std::string SoftSphereSolver::describe() const {
-  return "soft spheres: " + std::to_string(p_.size()) +
-         " particles, k_n = " + fmt("%.3g", table_.k_n()) + " N/m, contact time " +
-         fmt("%.4g", t_contact_) + " s (eq. 3.51), dt_soft = " + fmt("%.4g", dt_) + " s (" +
-         fmt("%.1f", t_contact_ / dt_) + " steps per contact), skin " +
-         fmt("%.3g", settings_.skin) + " m";
+  return "soft spheres: " + std::to_string(p_.size()) + " particles" +
+         (settings_.pair_contacts ? "" : " (no contacts between them: only the walls')") +
+         ", k_n = " + fmt("%.3g", table_.k_n()) + " N/m, contact time " + fmt("%.4g", t_contact_) +
+         " s (eq. 3.51), dt_soft = " + fmt("%.4g", dt_) + " s (" + fmt("%.1f", t_contact_ / dt_) +
+         " steps per contact), skin " + fmt("%.3g", settings_.skin) + " m";
 }
 
 void SoftSphereSolver::set_gravity_forces() {
