@@ -16,11 +16,11 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The drag of a flow step is held over the step (thesis 3.5: forces from the gas at the step's
-// start), an explicit update of the slip: v loses c dt / m of it per step, which overshoots and
-// grows once c dt / m > 2 (a particle whose drag relaxation time m / c is below dt / 2: very
-// viscous gas, very small or light particles). Stopped here with the cause, before the growing
-// slip throws the particles into the walls and the contact model is blamed.
+// A particle's drag is computed once per flow step and held over the particles' next stage
+// (thesis 3.5), an explicit update of the slip: v loses c dt / m of it per step, which
+// overshoots and grows once c dt / m > 2 (a particle whose drag relaxation time m / c is below dt /
+// 2: very viscous gas, very small or light particles). Stopped here with the cause, before the
+// growing slip throws the particles into the walls and the contact model is blamed.
 void check_drag_stability(const ParticleState& p, const std::vector<double>& coefficient, double dt,
                           double t) {
   std::size_t worst = 0;
