@@ -10,6 +10,12 @@ std::string number_text(double value, int digits) {
   return buf;
 }
 
+std::string format_number(const char* format, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, value);
+  return buf;
+}
+
 std::string format_location(const std::string& file, const std::string& place,
                             const std::string& message) {
   std::string out;

@@ -2,7 +2,6 @@
 // collisions pile up) and bad particles.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "sfb/core/error.hpp"
 #include "sfb/dpm/hard_sphere.hpp"
@@ -10,14 +9,9 @@
 namespace sfb::dpm {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string point(Vec3 x, const char* f = "%.5g") {
-  return "(" + fmt(f, x.x) + ", " + fmt(f, x.y) + ", " + fmt(f, x.z) + ")";
+  return "(" + format_number(f, x.x) + ", " + format_number(f, x.y) + ", " + format_number(f, x.z) +
+         ")";
 }
 
 // Overlap of a sphere at x with the present walls of `box`, as a fraction of its radius, and
@@ -51,15 +45,16 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
       throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
                          ": particles " + std::to_string(p_.id[ia]) + " and " +
                          std::to_string(p_.id[static_cast<std::size_t>(*k)]) + " overlap by " +
-                         fmt("%.3g", o) + " of the smaller radius at " + point(xa) +
-                         " m, t = " + fmt("%.9g", now_ - step_start_) + " s into the step");
+                         format_number("%.3g", o) + " of the smaller radius at " + point(xa) +
+                         " m, t = " + format_number("%.9g", now_ - step_start_) +
+                         " s into the step");
   }
   const auto [o, w] = wall_overlap(box_, xa, ra);
   if (o > kOverlapTolerance)
     throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
                        ": particle " + std::to_string(p_.id[ia]) + " overlaps wall " +
-                       std::to_string(w) + " (x-, x+, y-, y+, z-, z+ = 0..5) by " + fmt("%.3g", o) +
-                       " of its radius at " + point(xa) + " m");
+                       std::to_string(w) + " (x-, x+, y-, y+, z-, z+ = 0..5) by " +
+                       format_number("%.3g", o) + " of its radius at " + point(xa) + " m");
 }
 
 // On cells of its own, placed where the particles are now.
@@ -120,21 +115,23 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
   const Vec3 hi = lo + size;
   throw RuntimeError(
       "hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-      " (t = " + fmt("%.6g", elapsed_ + (now_ - step_start_)) + " s): the event budget of " +
-      std::to_string(budget) + " collisions per flow step (" +
-      fmt("%.3g", settings_.collisions_per_particle) + " per particle) is spent " +
-      fmt("%.3g", now_ - step_start_) +
+      " (t = " + format_number("%.6g", elapsed_ + (now_ - step_start_)) +
+      " s): the event budget of " + std::to_string(budget) + " collisions per flow step (" +
+      format_number("%.3g", settings_.collisions_per_particle) + " per particle) is spent " +
+      format_number("%.3g", now_ - step_start_) +
       " s into the step. The collisions pile "
       "up in x " +
-      fmt("%.4g", lo.x) + ".." + fmt("%.4g", hi.x) + ", y " + fmt("%.4g", lo.y) + ".." +
-      fmt("%.4g", hi.y) + ", z " + fmt("%.4g", lo.z) + ".." + fmt("%.4g", hi.z) +
-      " m: " + fmt("%.3g", total > 0 ? 100 * hits[top] / total : 0) + " % of them, among " +
-      std::to_string(particles[top]) + " particles, mean impact speed " +
-      fmt("%.3g", hits[top] > 0 ? impact[top] / hits[top] : 0) + " m/s; " +
-      fmt("%.3g", 100.0 * static_cast<double>(step_elastic_) /
-                      static_cast<double>(std::max<std::uint64_t>(step_collision_count_, 1))) +
+      format_number("%.4g", lo.x) + ".." + format_number("%.4g", hi.x) + ", y " +
+      format_number("%.4g", lo.y) + ".." + format_number("%.4g", hi.y) + ", z " +
+      format_number("%.4g", lo.z) + ".." + format_number("%.4g", hi.z) +
+      " m: " + format_number("%.3g", total > 0 ? 100 * hits[top] / total : 0) +
+      " % of them, among " + std::to_string(particles[top]) + " particles, mean impact speed " +
+      format_number("%.3g", hits[top] > 0 ? impact[top] / hits[top] : 0) + " m/s; " +
+      format_number("%.3g",
+                    100.0 * static_cast<double>(step_elastic_) /
+                        static_cast<double>(std::max<std::uint64_t>(step_collision_count_, 1))) +
       " % of this step's collisions were made elastic by the TC safeguard (tc = " +
-      fmt("%.3g", settings_.tc) +
+      format_number("%.3g", settings_.tc) +
       " s). Hard spheres turn the lasting contacts of dense, slow (defluidised) zones into "
       "countless tiny collisions (thesis 3.3): use collisions = \"soft\" for this scene, or "
       "raise the budget (collisions_per_particle)");
@@ -142,7 +139,7 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
 
 void HardSphereSolver::report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const {
   throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-                     " (t = " + fmt("%.6g", elapsed_) + " s): particle " +
+                     " (t = " + format_number("%.6g", elapsed_) + " s): particle " +
                      std::to_string(p_.id[i]) + " " + what + " at " + point(x, "%.6g") +
                      " m with velocity " + point(v, "%.4g") + " m/s");
 }

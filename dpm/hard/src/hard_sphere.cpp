@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
 
 #include "sfb/core/error.hpp"
 #include "sfb/dpm/hard_collision.hpp"
@@ -43,12 +42,6 @@ constexpr double kCrossingsPerSort = 4;
 // position.
 constexpr std::uint32_t kRebaseSteps = 32;
 constexpr std::uint32_t kRefreshSteps = 100;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 bool finite(Vec3 a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
@@ -115,7 +108,7 @@ void HardSphereSolver::check_start() const {
         throw InputError("", "particle " + std::to_string(p_.id[i]),
                          "a start clear of the walls; it overlaps wall " + std::to_string(w) +
                              " (x-, x+, y-, y+, z-, z+ = 0..5) by " +
-                             fmt("%.3g", 100 * (r - gap) / r) + " % of its radius");
+                             format_number("%.3g", 100 * (r - gap) / r) + " % of its radius");
     }
   }
   CellLists cells;
@@ -131,9 +124,11 @@ void HardSphereSolver::check_start() const {
       if (o > kOverlapTolerance * small)
         throw InputError(
             "", "particles " + std::to_string(p_.id[i]) + " and " + std::to_string(p_.id[j]),
-            "hard spheres that start apart; they overlap by " + fmt("%.3g", 100 * o / small) +
-                " % of the smaller radius at " + "(" + fmt("%.5g", p_.position[i].x) + ", " +
-                fmt("%.5g", p_.position[i].y) + ", " + fmt("%.5g", p_.position[i].z) + ") m");
+            "hard spheres that start apart; they overlap by " +
+                format_number("%.3g", 100 * o / small) + " % of the smaller radius at " + "(" +
+                format_number("%.5g", p_.position[i].x) + ", " +
+                format_number("%.5g", p_.position[i].y) + ", " +
+                format_number("%.5g", p_.position[i].z) + ") m");
     }
   }
 }
@@ -141,9 +136,11 @@ void HardSphereSolver::check_start() const {
 std::string HardSphereSolver::describe() const {
   return "hard spheres: " + std::to_string(p_.size()) +
          " particles, event driven (thesis 3.5.1), search cells >= " +
-         fmt("%.3g", min_cell_width()) + " m wide (skin " + fmt("%.3g", settings_.skin) + " m)" +
-         ", TC safeguard tc = " + fmt("%.3g", settings_.tc) + " s, event budget " +
-         fmt("%.3g", settings_.collisions_per_particle) + " collisions per particle per flow step";
+         format_number("%.3g", min_cell_width()) + " m wide (skin " +
+         format_number("%.3g", settings_.skin) + " m)" +
+         ", TC safeguard tc = " + format_number("%.3g", settings_.tc) + " s, event budget " +
+         format_number("%.3g", settings_.collisions_per_particle) +
+         " collisions per particle per flow step";
 }
 
 void HardSphereSolver::set_gravity_forces() {
@@ -532,7 +529,8 @@ void HardSphereSolver::cross_cell(std::int32_t a, int face) {
 
 void HardSphereSolver::advance(double duration) {
   if (!(duration > 0 && std::isfinite(duration)))
-    throw InputError("", "flow step", "expected a positive duration, found " + fmt("%g", duration));
+    throw InputError("", "flow step",
+                     "expected a positive duration, found " + format_number("%g", duration));
   for (const std::int32_t i : step_touched_) {  // only the last step's colliders
     if (static_cast<std::size_t>(i) >= body_.size()) continue;
     body_[static_cast<std::size_t>(i)].step_collisions = 0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "contact_batch.hpp"
@@ -13,15 +12,6 @@
 #include "verlet_pass.hpp"
 
 namespace sfb::dpm {
-namespace {
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-}  // namespace
 
 SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box,
                                    const ContactTable& table, std::vector<int> species_material,
@@ -73,11 +63,12 @@ SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box
     dt_ = settings_.time_step;
     if (dt_ > t_contact_ / kMinStepsPerContact)
       throw InputError("", "soft-sphere time step",
-                       "dt_soft = " + fmt("%.3g", dt_) + " s resolves the contact time " +
-                           fmt("%.3g", t_contact_) + " s (eq. 3.51) in only " +
-                           fmt("%.1f", t_contact_ / dt_) + " steps; at least " +
+                       "dt_soft = " + format_number("%.3g", dt_) + " s resolves the contact time " +
+                           format_number("%.3g", t_contact_) + " s (eq. 3.51) in only " +
+                           format_number("%.1f", t_contact_ / dt_) + " steps; at least " +
                            std::to_string(kMinStepsPerContact) + " are needed: use dt_soft <= " +
-                           fmt("%.3g", t_contact_ / kMinStepsPerContact) + " s or a softer spring");
+                           format_number("%.3g", t_contact_ / kMinStepsPerContact) +
+                           " s or a softer spring");
   } else {
     if (settings_.steps_per_contact < kMinStepsPerContact)
       throw InputError("", "steps_per_contact",
@@ -102,9 +93,11 @@ SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box
 std::string SoftSphereSolver::describe() const {
   return "soft spheres: " + std::to_string(p_.size()) + " particles" +
          (settings_.pair_contacts ? "" : " (no contacts between them: only the walls')") +
-         ", k_n = " + fmt("%.3g", table_.k_n()) + " N/m, contact time " + fmt("%.4g", t_contact_) +
-         " s (eq. 3.51), dt_soft = " + fmt("%.4g", dt_) + " s (" + fmt("%.1f", t_contact_ / dt_) +
-         " steps per contact), skin " + fmt("%.3g", settings_.skin) + " m";
+         ", k_n = " + format_number("%.3g", table_.k_n()) + " N/m, contact time " +
+         format_number("%.4g", t_contact_) +
+         " s (eq. 3.51), dt_soft = " + format_number("%.4g", dt_) + " s (" +
+         format_number("%.1f", t_contact_ / dt_) + " steps per contact), skin " +
+         format_number("%.3g", settings_.skin) + " m";
 }
 
 void SoftSphereSolver::set_gravity_forces() {
@@ -151,9 +144,11 @@ void SoftSphereSolver::report_outside() const {
   throw RuntimeError("soft spheres, step " + std::to_string(counters_.steps) + ": particle " +
                      std::to_string(p_.id[worst]) +
                      (finite ? " left the box at (" : " has a non-finite position (") +
-                     fmt("%.6g", x.x) + ", " + fmt("%.6g", x.y) + ", " + fmt("%.6g", x.z) +
-                     ") m with velocity (" + fmt("%.4g", v.x) + ", " + fmt("%.4g", v.y) + ", " +
-                     fmt("%.4g", v.z) + ") m/s; the time step or the forces are too large");
+                     format_number("%.6g", x.x) + ", " + format_number("%.6g", x.y) + ", " +
+                     format_number("%.6g", x.z) + ") m with velocity (" +
+                     format_number("%.4g", v.x) + ", " + format_number("%.4g", v.y) + ", " +
+                     format_number("%.4g", v.z) +
+                     ") m/s; the time step or the forces are too large");
 }
 
 void SoftSphereSolver::rebuild_neighbors() {
@@ -332,11 +327,11 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
 void SoftSphereSolver::report_overlap(const WorstOverlap& worst) const {
   const auto a = static_cast<std::size_t>(worst.a);
   const Vec3 x = p_.position[a];
-  const std::string where =
-      " at (" + fmt("%.5g", x.x) + ", " + fmt("%.5g", x.y) + ", " + fmt("%.5g", x.z) + ") m";
-  const std::string by = " by " + fmt("%.3g", 100 * worst.fraction) + " % of the " +
+  const std::string where = " at (" + format_number("%.5g", x.x) + ", " +
+                            format_number("%.5g", x.y) + ", " + format_number("%.5g", x.z) + ") m";
+  const std::string by = " by " + format_number("%.3g", 100 * worst.fraction) + " % of the " +
                          (worst.b >= 0 ? "smaller " : "") + "radius (limit " +
-                         fmt("%.3g", 100 * settings_.max_overlap_fraction) + " %)";
+                         format_number("%.3g", 100 * settings_.max_overlap_fraction) + " %)";
   const std::string step = "soft spheres, step " + std::to_string(counters_.steps) + ": particle";
   if (worst.b < 0)
     throw RuntimeError(step + " " + std::to_string(p_.id[a]) + " overlaps wall " +

@@ -24,8 +24,9 @@ class RuntimeError : public std::runtime_error {
 };
 
 // A number for a message, in %g form with `digits` significant digits (std::to_string's fixed
-// six decimals print 1e-9 as 0.000000).
+// six decimals print 1e-9 as 0.000000), or in a printf `format` of one double ("%.3g").
 std::string number_text(double value, int digits = 6);
+std::string format_number(const char* format, double value);
 
 // "file: place: message", leaving out the empty parts.
 std::string format_location(const std::string& file, const std::string& place,
