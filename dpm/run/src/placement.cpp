@@ -217,7 +217,7 @@ void check_region_volume(const Scene& s) {
     count += static_cast<double>(sp.count);
   }
   const Vec3 extent = pl.upper - pl.lower;
-  if (solid > 0.74048 * extent.x * extent.y * extent.z)
+  if (solid > kDensestPacking * extent.x * extent.y * extent.z)
     throw InputError(s.file, "[placement]",
                      "the " + std::to_string(static_cast<long long>(count)) +
                          " particles do not fit the placement region even at the densest "

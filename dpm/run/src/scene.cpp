@@ -19,7 +19,6 @@ using config::Range;
 using config::Reader;
 using D = config::Dimension;
 
-constexpr double kDensestPacking = 0.74048;   // pi / sqrt(18): no packing of spheres is denser
 constexpr double kMaxParticles = 2147483647;  // particle indices are 32-bit
 constexpr const char* kWallKeys[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
 

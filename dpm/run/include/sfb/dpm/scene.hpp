@@ -12,6 +12,10 @@
 
 namespace sfb::dpm {
 
+// pi / sqrt(18): no packing of equal spheres is denser (the scene and the placement refuse more
+// particles than this fills, before drawing any).
+inline constexpr double kDensestPacking = 0.74048;
+
 inline constexpr const char* kSceneFormat = "sfb-scene 1";
 
 enum class Collisions { kSoft, kHard, kNone };
