@@ -152,13 +152,17 @@ class MomentumAssembly {
       r.flb0[b] = face_of(b, r.lo);
     }
     start(r);
-    pass<0, -1>(r);
-    pass<0, 1>(r);
-    pass<1, -1>(r);
-    pass<1, 1>(r);
-    pass<2, -1>(r);
-    pass<2, 1>(r);
+    side_passes<0>(r);
+    side_passes<1>(r);
+    side_passes<2>(r);
     finish(r);
+  }
+
+  template <int B>
+  void side_passes(Row& r) {
+    if (m_.momentum_side_inert[A][B]) return;
+    pass<B, -1>(r);
+    pass<B, 1>(r);
   }
 
   // Inertia, drag, gravity and the old pressure gradient.
@@ -318,6 +322,16 @@ void GasSolver::Impl::classify_momentum_boundaries() {
       }
     }
   }
+  // One cell deep along b between walls: the rows of a have no neighbour along b, and with
+  // free-slip walls (no bit 2b, 2b + 1) no ghost term either. The shear term reads u_b on
+  // those walls, which stays 0, so it adds only zeros.
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const std::uint16_t bits = std::uint16_t(3u << (2 * b));
+      const bool free_slip = std::none_of(momentum_boundary[a].begin(), momentum_boundary[a].end(),
+                                          [&](std::uint16_t m) { return (m & bits) != 0; });
+      momentum_side_inert[a][b] = b != a && wall_axis[b] && free_slip;
+    }
 }
 
 void GasSolver::Impl::assemble_momentum(int a, const GasSources& src) {

@@ -32,6 +32,7 @@ double GasSolver::Impl::assemble_pressure() {
 #pragma omp parallel if (nc > kParallelMin)
   {
     for (int a = 0; a < 3; ++a) {
+      if (wall_axis[a]) continue;  // F and coef stay 0
       const double A = g.face_area(a);
       const long nf = static_cast<long>(g.faces(a));
       auto& F = s.mass_flux[a];
@@ -54,6 +55,7 @@ double GasSolver::Impl::assemble_pressure() {
           double residual = (s.porosity[c] * s.density[c] - mass_old[c]) * V / dt;
           double row_sum = 0;  // of A: diag - the neighbours' couplings
           for (int a = 0; a < 3; ++a) {
+            if (wall_axis[a]) continue;                      // no flux, no coupling
             const long f = i + fs[a][1] * j + fs[a][2] * k;  // low face; high face f + fs[a][a]
             const long fh = f + fs[a][a];
             residual += s.mass_flux[a][fh] - s.mass_flux[a][f];

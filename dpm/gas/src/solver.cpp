@@ -139,6 +139,8 @@ void GasSolver::Impl::classify_faces() {
         inflow_faces.push_back(f);
       }
     }
+    wall_axis[a] = std::all_of(face_kind[a].begin(), face_kind[a].end(),
+                               [](FaceKind k) { return k == FaceKind::wall; });
   }
 }
 
@@ -192,6 +194,7 @@ void GasSolver::Impl::interpolate_to_faces(const std::vector<double>* new_porosi
   // One parallel region for the three axes (each region costs a few µs on two cores).
 #pragma omp parallel if (static_cast <long>(grid.cells()) > kParallelMin)
   for (int a = 0; a < 3; ++a) {
+    if (wall_axis[a]) continue;  // nothing reads them
     const Int3 fd = grid.face_dims(a);
     const long rows = static_cast<long>(fd[1]) * fd[2];
     double* ef = eps_face[a].data();

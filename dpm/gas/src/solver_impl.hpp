@@ -46,7 +46,13 @@ struct GasSolver::Impl {
   // where that is a boundary: bit s a no-slip wall or inflow (tangential velocity 0), bit 6 + s
   // the outlet (stress-free). Fixed by the boundaries; read by the momentum assembly.
   std::array<std::vector<std::uint16_t>, 3> momentum_boundary;
+  // [a][b]: the control volume faces along b of axis a's rows add nothing to them, since the
+  // grid is one cell deep along b between free-slip walls (the pseudo-2D bed's y).
+  std::array<std::array<bool, 3>, 3> momentum_side_inert{};
   std::array<bool, 3> has_unknowns{};
+  // Every face of the axis is a wall (one cell deep between walls: the pseudo-2D bed's y), so
+  // its velocities, mass fluxes and pressure couplings stay 0 and are not computed per step.
+  std::array<bool, 3> wall_axis{};
 
   GasState s;
   std::vector<double> mass_old;  // (eps rho)^n per cell, kg m-3
