@@ -3,6 +3,7 @@ add_library(sfb_dpm_particles
   src/materials.cpp
   src/contact_table.cpp
   src/particle_state.cpp
+  src/run_clock.cpp
   src/neighbor_list.cpp
   src/soft_sphere.cpp
   src/contact_batch.cpp

@@ -42,19 +42,18 @@ void HardSphereSolver::check_overlaps_of(std::int32_t a) const {
     const double rb = f_[static_cast<std::size_t>(*k)].r;
     const double o = (ra + rb - norm(xa - xb)) / std::min(ra, rb);
     if (o > kOverlapTolerance)
-      throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-                         ": particles " + std::to_string(p_.id[ia]) + " and " +
+      throw RuntimeError("hard spheres, " + clock_.at(now_ - step_start_) + ": particles " +
+                         std::to_string(p_.id[ia]) + " and " +
                          std::to_string(p_.id[static_cast<std::size_t>(*k)]) + " overlap by " +
                          format_number("%.3g", o) + " of the smaller radius at " + point(xa) +
-                         " m, t = " + format_number("%.9g", now_ - step_start_) +
-                         " s into the step");
+                         " m, " + format_number("%.9g", now_ - step_start_) + " s into the step");
   }
   const auto [o, w] = wall_overlap(box_, xa, ra);
   if (o > kOverlapTolerance)
-    throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-                       ": particle " + std::to_string(p_.id[ia]) + " overlaps wall " +
-                       std::to_string(w) + " (x-, x+, y-, y+, z-, z+ = 0..5) by " +
-                       format_number("%.3g", o) + " of its radius at " + point(xa) + " m");
+    throw RuntimeError("hard spheres, " + clock_.at(now_ - step_start_) + ": particle " +
+                       std::to_string(p_.id[ia]) + " overlaps wall " + std::to_string(w) +
+                       " (x-, x+, y-, y+, z-, z+ = 0..5) by " + format_number("%.3g", o) +
+                       " of its radius at " + point(xa) + " m");
 }
 
 // On cells of its own, placed where the particles are now.
@@ -114,9 +113,8 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
   const Vec3 lo = box_.lower + Vec3{ix * size.x, iy * size.y, iz * size.z};
   const Vec3 hi = lo + size;
   throw RuntimeError(
-      "hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-      " (t = " + format_number("%.6g", elapsed_ + (now_ - step_start_)) +
-      " s): the event budget of " + std::to_string(budget) + " collisions per flow step (" +
+      "hard spheres, " + clock_.at(now_ - step_start_) + ": the event budget of " +
+      std::to_string(budget) + " collisions per flow step (" +
       format_number("%.3g", settings_.collisions_per_particle) + " per particle) is spent " +
       format_number("%.3g", now_ - step_start_) +
       " s into the step. The collisions pile "
@@ -138,10 +136,9 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
 }
 
 void HardSphereSolver::report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const {
-  throw RuntimeError("hard spheres, flow step " + std::to_string(counters_.flow_steps) +
-                     " (t = " + format_number("%.6g", elapsed_) + " s): particle " +
-                     std::to_string(p_.id[i]) + " " + what + " at " + point(x, "%.6g") +
-                     " m with velocity " + point(v, "%.4g") + " m/s");
+  throw RuntimeError("hard spheres, " + clock_.at() + ": particle " + std::to_string(p_.id[i]) +
+                     " " + what + " at " + point(x, "%.6g") + " m with velocity " +
+                     point(v, "%.4g") + " m/s");
 }
 
 }  // namespace sfb::dpm

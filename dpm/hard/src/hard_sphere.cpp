@@ -641,7 +641,7 @@ void HardSphereSolver::finish_step(double duration) {
   for (const std::int32_t i : step_touched_)
     p_.velocity[static_cast<std::size_t>(i)] = f_[static_cast<std::size_t>(i)].v;
   predictions_valid_ = !kicked;
-  elapsed_ += duration;
+  clock_.advance(duration);
   ++counters_.flow_steps;
 }
 

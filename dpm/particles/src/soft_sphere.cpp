@@ -141,14 +141,13 @@ void SoftSphereSolver::report_outside() const {
   }
   const Vec3 x = p_.position[worst], v = p_.velocity[worst];
   const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
-  throw RuntimeError("soft spheres, step " + std::to_string(counters_.steps) + ": particle " +
-                     std::to_string(p_.id[worst]) +
-                     (finite ? " left the box at (" : " has a non-finite position (") +
-                     format_number("%.6g", x.x) + ", " + format_number("%.6g", x.y) + ", " +
-                     format_number("%.6g", x.z) + ") m with velocity (" +
-                     format_number("%.4g", v.x) + ", " + format_number("%.4g", v.y) + ", " +
-                     format_number("%.4g", v.z) +
-                     ") m/s; the time step or the forces are too large");
+  throw RuntimeError(
+      "soft spheres, " + clock_.at(into_step_) + ": particle " + std::to_string(p_.id[worst]) +
+      (finite ? " left the box at (" : " has a non-finite position (") +
+      format_number("%.6g", x.x) + ", " + format_number("%.6g", x.y) + ", " +
+      format_number("%.6g", x.z) + ") m with velocity (" + format_number("%.4g", v.x) + ", " +
+      format_number("%.4g", v.y) + ", " + format_number("%.4g", v.z) +
+      ") m/s; the time step or the forces are too large");
 }
 
 void SoftSphereSolver::rebuild_neighbors() {
@@ -332,7 +331,7 @@ void SoftSphereSolver::report_overlap(const WorstOverlap& worst) const {
   const std::string by = " by " + format_number("%.3g", 100 * worst.fraction) + " % of the " +
                          (worst.b >= 0 ? "smaller " : "") + "radius (limit " +
                          format_number("%.3g", 100 * settings_.max_overlap_fraction) + " %)";
-  const std::string step = "soft spheres, step " + std::to_string(counters_.steps) + ": particle";
+  const std::string step = "soft spheres, " + clock_.at(into_step_) + ": particle";
   if (worst.b < 0)
     throw RuntimeError(step + " " + std::to_string(p_.id[a]) + " overlaps wall " +
                        std::to_string(-1 - worst.b) + " (x-, x+, y-, y+, z-, z+ = 0..5)" + by +
@@ -399,8 +398,13 @@ void SoftSphereSolver::advance(double duration) {
   if (radius_at_build_.size() == p_.size())
     for (std::size_t i = 0; i < p_.size(); ++i)
       growth_ = std::max(growth_, p_.radius[i] - radius_at_build_[i]);
-  for (std::int64_t s = 0; s < steps; ++s) sub_step(s + 1 == steps);
+  for (std::int64_t s = 0; s < steps; ++s) {
+    into_step_ = static_cast<double>(s + 1) * dt_;
+    sub_step(s + 1 == steps);
+  }
   dt_ = saved;
+  into_step_ = 0;
+  clock_.advance(duration);
 }
 
 double SoftSphereSolver::kinetic_energy() const {

@@ -104,6 +104,7 @@ void Simulation::step() {
     ++stages_.droplets.calls;
   }
   const auto t0 = Clock::now();
+  collisions_->set_clock({step_ + 1, time()});  // also right after a restart
   collisions_->advance(scene_.flow_dt);
   stages_.particles.seconds += seconds_since(t0);
   ++stages_.particles.calls;

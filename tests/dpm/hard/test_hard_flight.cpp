@@ -108,12 +108,22 @@ TEST(Guards, NumericalTroubleStopsAndLeavesTheStartOfTheStep) {
   p.add(5, {0.01, 0.01, 0.01}, {0, 0, 0}, kGasRadius, 0, kGasDensity);
   HardSphereSolver solver(p, tall_box(), elastic(), {0}, HardSphereSettings{});
   solver.advance(kStep);
+  EXPECT_EQ(solver.counters().flow_steps, 1u);
   p.velocity[0].x = NAN;  // the caller's coupling went wrong
   try {
     solver.advance(kStep);
     FAIL() << "a NaN velocity was accepted";
   } catch (const sfb::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("particle 5 has a non-finite velocity"), std::string::npos)
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle 5 has a non-finite velocity"), std::string::npos) << m;
+    EXPECT_NE(m.find("flow step 2 (t = 0.0001 s)"), std::string::npos) << m;
+  }
+  solver.set_clock({41, 2.5});  // a run restarted at its flow step 41 names its own clock
+  try {
+    solver.advance(kStep);
+    FAIL() << "a NaN velocity was accepted";
+  } catch (const sfb::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("flow step 41 (t = 2.5 s)"), std::string::npos)
         << e.what();
   }
   p.velocity[0].x = 0;  // repaired: the solver starts afresh

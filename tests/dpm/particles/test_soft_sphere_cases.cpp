@@ -184,7 +184,9 @@ TEST(SoftSphere, RefusesATimeStepTooLargeForTheStiffness) {
 }
 
 // A head-on impact at 20 m/s on a soft spring overlaps by far more than a quarter radius:
-// the run stops naming both particles instead of letting them pass through each other.
+// the run stops naming both particles instead of letting them pass through each other, and
+// the run's flow step and time (here a run restarted at its step 7, t = 0.25 s), not the
+// count of sub-steps.
 TEST(SoftSphere, ExcessiveOverlapStopsNamingTheParticles) {
   ContactTable table({"glass"}, {0.97, 0.1, 0.33}, 1e3);
   ParticleState p = pair_state({20, 0, 0}, {-20, 0, 0});
@@ -196,12 +198,17 @@ TEST(SoftSphere, ExcessiveOverlapStopsNamingTheParticles) {
   SoftSphereSettings s;
   s.gravity = {0, 0, 0};
   SoftSphereSolver solver(p, box, table, {0}, s);
+  solver.set_clock({7, 0.25});
+  int done = 0;
   try {
-    for (int i = 0; i < 1000; ++i) solver.step();
+    for (; done < 100; ++done) solver.advance(1e-4);
     FAIL() << "no diagnostic";
   } catch (const sfb::RuntimeError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("particles 41 and 42 overlap"), std::string::npos) << m;
+    EXPECT_NE(m.find("soft spheres, flow step " + std::to_string(7 + done) + " (t = 0.25"),
+              std::string::npos)
+        << m;
   }
 }
 

@@ -102,6 +102,7 @@ class HardSphereSolver final : public ParticleCollisions {
   // state is written only at the end, so a step that stops with an error leaves the state of
   // its start. Slots may be re-sorted by cell at the start of a step (`id` stays).
   void advance(double duration) override;
+  void set_clock(const RunClock& clock) override { clock_ = clock; }
   double kinetic_energy() const override;  // translational + rotational, J
 
   const HardSphereCounters& counters() const { return counters_; }
@@ -207,7 +208,7 @@ class HardSphereSolver final : public ParticleCollisions {
   // Partner collisions are looked for up to this time: the end of a flow step that ends with a
   // kick (every prediction is made anew after it), else forever.
   double partner_horizon_ = INFINITY;
-  double elapsed_ = 0;  // s, all flow steps so far
+  RunClock clock_;  // for messages
   bool ready_ = false, predictions_valid_ = false;
   bool forceless_ = false;  // this step no particle has an external force (first_changed)
   std::uint64_t crossings_at_setup_ = 0;

@@ -5,6 +5,8 @@
 // report the particle kinetic energy, and describe itself for the start-up report.
 #include <string>
 
+#include "sfb/dpm/run_clock.hpp"
+
 namespace sfb::dpm {
 
 class ParticleCollisions {
@@ -18,6 +20,8 @@ class ParticleCollisions {
   virtual double kinetic_energy() const = 0;
   // One line for the start-up report: the model, its parameters and the derived time scales.
   virtual std::string describe() const = 0;
+  // The run's flow step and time for the messages of the next advance (run_clock.hpp).
+  virtual void set_clock(const RunClock& clock) = 0;
 };
 
 }  // namespace sfb::dpm

@@ -48,6 +48,7 @@ class SoftSphereSolver final : public ParticleCollisions {
   void step();
   // Sub-steps to the end of a flow step of `duration` (the last one shortened to fit).
   void advance(double duration) override;
+  void set_clock(const RunClock& clock) override { clock_ = clock; }
 
   double kinetic_energy() const override;  // translational + rotational, J
   // Elastic energy stored in the normal and tangential springs of the current contacts, J.
@@ -97,6 +98,8 @@ class SoftSphereSolver final : public ParticleCollisions {
   std::vector<MotionRecord> motion_;
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
+  RunClock clock_;
+  double into_step_ = 0;  // s, the end of the current sub-step after the flow step's start
   bool forces_valid_ = false;
   // s, a closing half kick left to the next sub-step: 0 between flow steps, unless a sub-step
   // stopped with an error after computing its forces.
