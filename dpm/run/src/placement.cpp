@@ -41,8 +41,8 @@ double largest_radius(const std::vector<Sphere>& spheres) {
 }
 
 [[noreturn]] void does_not_fit(const Scene& s, std::size_t placed, std::size_t total) {
-  throw InputError(s.file, "[placement]",
-                   "only " + std::to_string(placed) + " of " + std::to_string(total) +
+  throw InputError(s.file, s.placement.region_at,
+                   "[placement]: only " + std::to_string(placed) + " of " + std::to_string(total) +
                        " particles fit the placement region; enlarge it (upper), reduce the count "
                        "or the spacing");
 }
@@ -55,8 +55,9 @@ void lattice(const Scene& s, const std::vector<Sphere>& spheres, std::mt19937_64
   const double r_max = largest_radius(spheres);
   const double a = pl.spacing > 0 ? pl.spacing : 2.4 * r_max;
   if (a < 2 * r_max)
-    throw InputError(s.file, "[placement] spacing",
-                     "expected a spacing of at least the largest diameter");
+    throw InputError(s.file, pl.spacing_at,
+                     "[placement] spacing: expected at least the largest diameter, " +
+                         number_text(2 * r_max) + " m");
   // Sites keep the jitter inside the region: hard spheres may not start touching a wall.
   const double play = 0.05 * (a - 2 * r_max), edge = r_max + play;
   int n[3];
@@ -218,8 +219,8 @@ void check_region_volume(const Scene& s) {
   }
   const Vec3 extent = pl.upper - pl.lower;
   if (solid > kDensestPacking * extent.x * extent.y * extent.z)
-    throw InputError(s.file, "[placement]",
-                     "the " + std::to_string(static_cast<long long>(count)) +
+    throw InputError(s.file, pl.region_at,
+                     "[placement]: the " + std::to_string(static_cast<long long>(count)) +
                          " particles do not fit the placement region even at the densest "
                          "packing; enlarge it (upper) or reduce the count");
 }

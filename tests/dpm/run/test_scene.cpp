@@ -110,6 +110,12 @@ TEST(Scene, RefusesWithFileLineAndKey) {
   EXPECT_NE(error_of(replace(kSmall, "\"soft\"", "\"sticky\"")).find("soft"), std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "count = 100", "count = 100000")).find("fit"),
             std::string::npos);
+  // The placement's own refusals name the line of the key they are about.
+  const std::string region =
+      error_of(kSmall + "[placement]\nupper = [\"0.03 m\", \"0.015 m\", \"0.005 m\"]\n");
+  EXPECT_NE(region.find("line 21, column 9: [placement]: only"), std::string::npos) << region;
+  const std::string spacing = error_of(kSmall + "[placement]\nspacing = \"1 mm\"\n");
+  EXPECT_NE(spacing.find("line 21, column 11: [placement] spacing"), std::string::npos) << spacing;
   // Absurd amounts are refused at their key before a sphere is drawn, not after exhausting
   // the memory.
   const std::string huge = error_of(replace(kSmall, "count = 100", "count = 1000000000000"));

@@ -33,6 +33,10 @@ struct PlacementSpec {
   Vec3 lower, upper;   // m, the region particles are placed in
   double spacing = 0;  // m, lattice spacing (default: 1.2 diameters)
   std::string file;    // CSV x,y,z[,species] in m
+  // Where the scene sets the region and the spacing ("line 44, column 1"; the [placement]
+  // table's line when the key is left out, empty without the table), for the placement's
+  // messages.
+  std::string region_at, spacing_at;
 };
 
 struct InflowSpec {
