@@ -5,6 +5,13 @@
 // maximum, the pressure gradient within 0.5 % (2-D, 32 cells) and 2 % (3-D, 16 x 16); the
 // observed order of both errors under refinement >= 1.8. Cells 8x taller than wide on the
 // finest 2-D grid.
+// The plates again, one cell deep between no-slip front and back walls h_y apart: each face
+// row then also feels the wall shear 2 mu u / (h_y / 2) of each wall (the ghost value -u),
+// mu w'' - 4 mu / h_y^2 w = dp/dz, so w = W (1 - cosh(k (x - h/2)) / cosh(k h/2)) with
+// k = 2 / h_y. (A resolved gap's parabola would give 12 mu U / h_y^2, three times this: one
+// cell models the gap's friction only roughly.) Tolerances: the profile within 2 % (8 cells
+// across), the gradient within 1 % (16), order >= 1.8. This checks that the one-deep axis's
+// wall terms are kept when the walls are no-slip and left out when they are free-slip.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,13 +47,28 @@ double duct_mean(double a) {  // mean of duct_velocity over the section
   return 4 * a * a * a * a / 3 * (1 - 192 / std::pow(M_PI, 5) * s) / (4 * a * a);
 }
 
-ProfileError solve_channel(int n, bool duct) {
+enum class Channel { plates, plates_in_a_gap, duct };
+
+// The plates between no-slip front and back walls kWidth apart, per unit of the mean velocity:
+// the profile at x and the pressure gradient.
+constexpr double kGapK = 2 / kWidth, kGapHalf = kGapK * kWidth / 2;
+double gap_shape(double x) {
+  return (1 - std::cosh(kGapK * (x - kWidth / 2)) / std::cosh(kGapHalf)) /
+         (1 - std::tanh(kGapHalf) / kGapHalf);
+}
+double gap_gradient(double mu) {
+  return -mu * kGapK * kGapK / (1 - std::tanh(kGapHalf) / kGapHalf);
+}
+
+ProfileError solve_channel(int n, Channel channel) {
+  const bool duct = channel == Channel::duct, gap = channel == Channel::plates_in_a_gap;
   const int nz = 16;
   const int ny = duct ? n : 1;
   const StaggeredGrid grid({n, ny, nz}, {kWidth / n, duct ? kWidth / n : kWidth, kLength / nz});
   GasBoundaries bc;
   bc.inflow.push_back(test::whole_bottom(grid, kVelocity));
-  if (!duct) bc.walls[int(Side::y_min)] = bc.walls[int(Side::y_max)] = Slip::free_slip;
+  if (channel == Channel::plates)
+    bc.walls[int(Side::y_min)] = bc.walls[int(Side::y_max)] = Slip::free_slip;
   GasProperties air = test::air(false);
   GasSolverOptions opt;
   opt.time_step = 2e-3;  // ~ 0.03 h^2 / nu: the steady state in a few hundred steps
@@ -58,17 +80,21 @@ ProfileError solve_channel(int n, bool duct) {
   const double mu = air.viscosity, a = kWidth / 2;
   const int k = 3 * nz / 4;  // z-face row at z = 3 h
   ProfileError e;
-  const double w_max = duct ? kVelocity * duct_velocity(0, 0, a) / duct_mean(a) : 1.5 * kVelocity;
+  const double w_max = duct  ? kVelocity * duct_velocity(0, 0, a) / duct_mean(a)
+                       : gap ? kVelocity * gap_shape(a)
+                             : 1.5 * kVelocity;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < n; ++i) {
       const Point3 x = grid.face_centre(2, {i, j, k});
-      const double exact = duct ? kVelocity * duct_velocity(x[0] - a, x[1] - a, a) / duct_mean(a)
-                                : 6 * kVelocity * x[0] * (kWidth - x[0]) / (kWidth * kWidth);
+      const double exact = duct  ? kVelocity * duct_velocity(x[0] - a, x[1] - a, a) / duct_mean(a)
+                           : gap ? kVelocity * gap_shape(x[0])
+                                 : 6 * kVelocity * x[0] * (kWidth - x[0]) / (kWidth * kWidth);
       const double w = gas.state().velocity[2][grid.face(2, {i, j, k})];
       e.max_error = std::max(e.max_error, std::abs(w - exact) / w_max);
     }
-  const double dpdz_exact =
-      duct ? -mu * kVelocity / duct_mean(a) : -12 * mu * kVelocity / (kWidth * kWidth);
+  const double dpdz_exact = duct  ? -mu * kVelocity / duct_mean(a)
+                            : gap ? gap_gradient(mu) * kVelocity
+                                  : -12 * mu * kVelocity / (kWidth * kWidth);
   const double z0 = grid.cell_centre({0, 0, k - 1})[2], z1 = grid.cell_centre({0, 0, k})[2];
   const double dpdz = (gas.pressure_at({a, a, z1}) - gas.pressure_at({a, a, z0})) / (z1 - z0);
   e.gradient_error = std::abs(dpdz / dpdz_exact - 1);
@@ -78,8 +104,9 @@ ProfileError solve_channel(int n, bool duct) {
 }  // namespace
 
 TEST(Poiseuille, PlaneChannelSecondOrder) {
-  const ProfileError e8 = solve_channel(8, false), e16 = solve_channel(16, false),
-                     e32 = solve_channel(32, false);
+  const ProfileError e8 = solve_channel(8, Channel::plates),
+                     e16 = solve_channel(16, Channel::plates),
+                     e32 = solve_channel(32, Channel::plates);
   std::printf(
       "plane Poiseuille: max error / w_max = %.3e %.3e %.3e (n = 8, 16, 32); "
       "dp/dz error %.2e %.2e %.2e\n",
@@ -92,12 +119,27 @@ TEST(Poiseuille, PlaneChannelSecondOrder) {
   EXPECT_GE(std::log2(e8.gradient_error / e32.gradient_error) / 2, 1.8);
 }
 
-TEST(Poiseuille, SquareDuctSecondOrder) {
-  const ProfileError e8 = solve_channel(8, true), e16 = solve_channel(16, true);
-  std::printf("square duct: max error / w_max = %.3e %.3e (n = 8, 16); dp/dz error %.2e %.2e\n",
+namespace {
+
+// Solved with 8 and 16 cells across: the errors at n = 8 (profile) and 16 (gradient) below
+// their tolerances, both of order >= 1.8.
+void expect_second_order(const char* name, Channel channel, double profile_tolerance,
+                         double gradient_tolerance) {
+  const ProfileError e8 = solve_channel(8, channel), e16 = solve_channel(16, channel);
+  std::printf("%s: max error / w_max = %.3e %.3e (n = 8, 16); dp/dz error %.2e %.2e\n", name,
               e8.max_error, e16.max_error, e8.gradient_error, e16.gradient_error);
-  EXPECT_LT(e8.max_error, 0.045);
+  EXPECT_LT(e8.max_error, profile_tolerance);
   EXPECT_GE(std::log2(e8.max_error / e16.max_error), 1.8);
-  EXPECT_LT(e16.gradient_error, 0.02);
+  EXPECT_LT(e16.gradient_error, gradient_tolerance);
   EXPECT_GE(std::log2(e8.gradient_error / e16.gradient_error), 1.8);
+}
+
+}  // namespace
+
+TEST(Poiseuille, SquareDuctSecondOrder) {
+  expect_second_order("square duct", Channel::duct, 0.045, 0.02);
+}
+
+TEST(Poiseuille, PlatesInAOneCellGapSecondOrder) {
+  expect_second_order("plates in a gap", Channel::plates_in_a_gap, 0.02, 0.01);
 }
