@@ -135,8 +135,9 @@ void HardSphereSolver::report_pile_up(std::uint64_t budget) const {
       "raise the budget (collisions_per_particle)");
 }
 
-void HardSphereSolver::report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const {
-  throw RuntimeError("hard spheres, " + clock_.at() + ": particle " + std::to_string(p_.id[i]) +
+void HardSphereSolver::report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what,
+                                           double into) const {
+  throw RuntimeError("hard spheres, " + clock_.at(into) + ": particle " + std::to_string(p_.id[i]) +
                      " " + what + " at " + point(x, "%.6g") + " m with velocity " +
                      point(v, "%.4g") + " m/s");
 }

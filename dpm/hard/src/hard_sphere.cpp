@@ -622,7 +622,7 @@ void HardSphereSolver::finish_step(double duration) {
       !std::all_of(box_.walls.begin(), box_.walls.end(), [](const Wall& w) { return w.present; });
   for (std::size_t i = 0; i < n && open; ++i) {  // only through a missing wall
     const Vec3 x = position_at(i, step_start_ + duration);
-    if (!box_.contains(x)) report_bad_particle(i, x, f_[i].v, "left the box");
+    if (!box_.contains(x)) report_bad_particle(i, x, f_[i].v, "left the box", duration);
   }
   step_start_ += duration;
   now_ = step_start_;

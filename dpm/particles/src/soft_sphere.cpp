@@ -374,10 +374,11 @@ void SoftSphereSolver::sub_step(bool close) {
   pending_kick_ = 0;  // taken now: an error below leaves no kick to give twice
   if (!forces_valid_) {
     if (pairs && !neighbors_.built_for(p_.size())) rebuild_neighbors();
-    forces_and_kick(0.0, 0.0);
+    forces_and_kick(0.0, 0.0);  // at the sub-step's start: its errors name that time
     forces_valid_ = true;
     closing_kick = 0;
   }
+  into_step_ += dt_;  // the drift and the forces below are at the sub-step's end
   const double max_d2 = kick_and_drift(dt_, closing_kick);
   // Two spheres that each moved d closer and grew by g still touch no unlisted partner while
   // 2 (d + g) <= skin.
@@ -398,10 +399,8 @@ void SoftSphereSolver::advance(double duration) {
   if (radius_at_build_.size() == p_.size())
     for (std::size_t i = 0; i < p_.size(); ++i)
       growth_ = std::max(growth_, p_.radius[i] - radius_at_build_[i]);
-  for (std::int64_t s = 0; s < steps; ++s) {
-    into_step_ = static_cast<double>(s + 1) * dt_;
-    sub_step(s + 1 == steps);
-  }
+  into_step_ = 0;
+  for (std::int64_t s = 0; s < steps; ++s) sub_step(s + 1 == steps);
   dt_ = saved;
   into_step_ = 0;
   clock_.advance(duration);

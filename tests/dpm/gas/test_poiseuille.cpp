@@ -6,12 +6,13 @@
 // observed order of both errors under refinement >= 1.8. Cells 8x taller than wide on the
 // finest 2-D grid.
 // The plates again, one cell deep between no-slip front and back walls h_y apart: each face
-// row then also feels the wall shear 2 mu u / (h_y / 2) of each wall (the ghost value -u),
+// row then also feels the wall shear mu u / (h_y / 2) at each wall (the ghost value -u),
 // mu w'' - 4 mu / h_y^2 w = dp/dz, so w = W (1 - cosh(k (x - h/2)) / cosh(k h/2)) with
-// k = 2 / h_y. (A resolved gap's parabola would give 12 mu U / h_y^2, three times this: one
-// cell models the gap's friction only roughly.) Tolerances: the profile within 2 % (8 cells
+// k = 2 / h_y; against one no-slip wall (the other free-slip) 2 mu / h_y^2 w, k = sqrt(2) / h_y.
+// (A resolved gap's parabola would give 12 mu U / h_y^2, three times the first: one cell models
+// the gap's friction only roughly.) h_y = h here. Tolerances: the profile within 2 % (8 cells
 // across), the gradient within 1 % (16), order >= 1.8. This checks that the one-deep axis's
-// wall terms are kept when the walls are no-slip and left out when they are free-slip.
+// wall terms are kept where a wall is no-slip and left out where both are free-slip.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,28 +48,31 @@ double duct_mean(double a) {  // mean of duct_velocity over the section
   return 4 * a * a * a * a / 3 * (1 - 192 / std::pow(M_PI, 5) * s) / (4 * a * a);
 }
 
-enum class Channel { plates, plates_in_a_gap, duct };
+enum class Channel { plates, plates_in_a_gap, plates_on_a_wall, duct };
 
-// The plates between no-slip front and back walls kWidth apart, per unit of the mean velocity:
-// the profile at x and the pressure gradient.
-constexpr double kGapK = 2 / kWidth, kGapHalf = kGapK * kWidth / 2;
-double gap_shape(double x) {
-  return (1 - std::cosh(kGapK * (x - kWidth / 2)) / std::cosh(kGapHalf)) /
-         (1 - std::tanh(kGapHalf) / kGapHalf);
+// The plates one cell deep with the wall friction mu k^2 w, per unit of the mean velocity: the
+// profile at x and the pressure gradient.
+double gap_shape(double k, double x) {
+  const double half = k * kWidth / 2;
+  return (1 - std::cosh(k * (x - kWidth / 2)) / std::cosh(half)) / (1 - std::tanh(half) / half);
 }
-double gap_gradient(double mu) {
-  return -mu * kGapK * kGapK / (1 - std::tanh(kGapHalf) / kGapHalf);
+double gap_gradient(double k, double mu) {
+  const double half = k * kWidth / 2;
+  return -mu * k * k / (1 - std::tanh(half) / half);
 }
 
 ProfileError solve_channel(int n, Channel channel) {
-  const bool duct = channel == Channel::duct, gap = channel == Channel::plates_in_a_gap;
+  const bool duct = channel == Channel::duct;
+  const bool gap = channel == Channel::plates_in_a_gap || channel == Channel::plates_on_a_wall;
+  const double k_gap = (channel == Channel::plates_in_a_gap ? 2 : std::sqrt(2.0)) / kWidth;
   const int nz = 16;
   const int ny = duct ? n : 1;
   const StaggeredGrid grid({n, ny, nz}, {kWidth / n, duct ? kWidth / n : kWidth, kLength / nz});
   GasBoundaries bc;
   bc.inflow.push_back(test::whole_bottom(grid, kVelocity));
-  if (channel == Channel::plates)
-    bc.walls[int(Side::y_min)] = bc.walls[int(Side::y_max)] = Slip::free_slip;
+  if (channel == Channel::plates) bc.walls[int(Side::y_min)] = Slip::free_slip;
+  if (channel == Channel::plates || channel == Channel::plates_on_a_wall)
+    bc.walls[int(Side::y_max)] = Slip::free_slip;
   GasProperties air = test::air(false);
   GasSolverOptions opt;
   opt.time_step = 2e-3;  // ~ 0.03 h^2 / nu: the steady state in a few hundred steps
@@ -81,19 +85,19 @@ ProfileError solve_channel(int n, Channel channel) {
   const int k = 3 * nz / 4;  // z-face row at z = 3 h
   ProfileError e;
   const double w_max = duct  ? kVelocity * duct_velocity(0, 0, a) / duct_mean(a)
-                       : gap ? kVelocity * gap_shape(a)
+                       : gap ? kVelocity * gap_shape(k_gap, a)
                              : 1.5 * kVelocity;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < n; ++i) {
       const Point3 x = grid.face_centre(2, {i, j, k});
       const double exact = duct  ? kVelocity * duct_velocity(x[0] - a, x[1] - a, a) / duct_mean(a)
-                           : gap ? kVelocity * gap_shape(x[0])
+                           : gap ? kVelocity * gap_shape(k_gap, x[0])
                                  : 6 * kVelocity * x[0] * (kWidth - x[0]) / (kWidth * kWidth);
       const double w = gas.state().velocity[2][grid.face(2, {i, j, k})];
       e.max_error = std::max(e.max_error, std::abs(w - exact) / w_max);
     }
   const double dpdz_exact = duct  ? -mu * kVelocity / duct_mean(a)
-                            : gap ? gap_gradient(mu) * kVelocity
+                            : gap ? gap_gradient(k_gap, mu) * kVelocity
                                   : -12 * mu * kVelocity / (kWidth * kWidth);
   const double z0 = grid.cell_centre({0, 0, k - 1})[2], z1 = grid.cell_centre({0, 0, k})[2];
   const double dpdz = (gas.pressure_at({a, a, z1}) - gas.pressure_at({a, a, z0})) / (z1 - z0);
@@ -142,4 +146,5 @@ TEST(Poiseuille, SquareDuctSecondOrder) {
 
 TEST(Poiseuille, PlatesInAOneCellGapSecondOrder) {
   expect_second_order("plates in a gap", Channel::plates_in_a_gap, 0.02, 0.01);
+  expect_second_order("plates on one wall", Channel::plates_on_a_wall, 0.02, 0.01);
 }

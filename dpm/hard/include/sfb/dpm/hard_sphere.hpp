@@ -154,7 +154,9 @@ class HardSphereSolver final : public ParticleCollisions {
   void finish_step(double duration);
   void rebase();
   [[noreturn]] void report_pile_up(std::uint64_t budget) const;
-  [[noreturn]] void report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what) const;
+  // `into`: seconds after the step's start that x and v are at.
+  [[noreturn]] void report_bad_particle(std::size_t i, Vec3 x, Vec3 v, const char* what,
+                                        double into = 0) const;
 
   ParticleState& p_;
   BoxWalls box_;

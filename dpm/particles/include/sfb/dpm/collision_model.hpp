@@ -2,7 +2,8 @@
 // What the run loop needs from a particle-collision model, whichever the scene chose
 // (`collisions = "hard" | "soft" | "none"`, DESIGN.md §3): advance the particles over one flow
 // step with the external forces (gravity, gas) in ParticleState::external_force held constant,
-// report the particle kinetic energy, and describe itself for the start-up report.
+// report the particle kinetic energy, describe itself for the start-up report, and name the
+// run's flow step and time in its messages (set_clock).
 #include <string>
 
 #include "sfb/dpm/run_clock.hpp"

@@ -99,7 +99,7 @@ class SoftSphereSolver final : public ParticleCollisions {
   double dt_ = 0, t_contact_ = 0;
   SoftSphereCounters counters_;
   RunClock clock_;
-  double into_step_ = 0;  // s, the end of the current sub-step after the flow step's start
+  double into_step_ = 0;  // s, after the flow step's start (step() alone: after the clock's)
   bool forces_valid_ = false;
   // s, a closing half kick left to the next sub-step: 0 between flow steps, unless a sub-step
   // stopped with an error after computing its forces.
