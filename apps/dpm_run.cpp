@@ -67,7 +67,10 @@ int run(const Options& o, const std::string& command_line) {
   std::string previous;
   if (o.restart) {
     const std::string cp = checkpoint_path(scene);
-    if (!fs::exists(cp)) throw InputError(cp, "--restart", "no checkpoint to continue from");
+    if (!fs::exists(cp))
+      throw InputError(cp, "--restart",
+                       "no checkpoint to continue from (a run's checkpoint is its output file's "
+                       "name + .checkpoint.h5: give the same -o as the interrupted run)");
     read_checkpoint(sim, cp);
     previous = set_aside_previous(scene);
   }
@@ -106,7 +109,8 @@ int run(const Options& o, const std::string& command_line) {
     write_checkpoint(sim, checkpoint_path(scene));
     out.commit(sim, "interrupted at step " + std::to_string(sim.steps()));
     std::cerr << "dpm-run: interrupted at t = " << sim.time() << " s; checkpoint "
-              << checkpoint_path(scene) << "; continue with: dpm-run " << o.scene << " --restart\n";
+              << checkpoint_path(scene) << "; continue with: dpm-run " << o.scene
+              << (o.output.empty() ? "" : " -o " + o.output) << " --restart\n";
     return kExitOk;
   }
   out.commit(sim, "complete");

@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   const pept_cli::Command commands[] = {
       pept_cli::add_locate(app, common, cmd), pept_cli::add_track(app, common, cmd),
       pept_cli::add_synth(app, common, cmd), pept_cli::add_compare(app, common, cmd)};
+  for (const pept_cli::Command& c : commands)
+    c.app->footer(
+        "Also, before or after the subcommand: -q,--quiet (no progress display), -f,--force "
+        "(replace existing output files), --version.");
   return run_tool(app, argc, argv, [&] {
     for (const pept_cli::Command& c : commands)
       if (c.app->parsed()) return c.run();

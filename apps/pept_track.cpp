@@ -1,5 +1,6 @@
 // pept-process track: positions (located here from LoRs if need be) -> smoothed track,
 // 6-point velocities, velocity map (eq. 6.1), profiles, circulation cycles.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -21,6 +22,23 @@ struct TrackArgs {
   LocateCli loc;
   TrackCli track;
 };
+
+// A map without data is most likely a box in another frame than the positions: say where
+// they are.
+void warn_all_outside(const pept::VelocitySamples& v) {
+  if (v.position.empty()) return;
+  pept::Vec3 lo = v.position.front(), hi = lo;
+  for (const pept::Vec3& x : v.position)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], x[a]);
+      hi[a] = std::max(hi[a], x[a]);
+    }
+  std::fprintf(stderr,
+               "pept-process track: warning: all %zu velocity samples fall outside --box; they "
+               "span x %.4g..%.4g, y %.4g..%.4g, z %.4g..%.4g m in the lab frame: set --box "
+               "around them, or place the camera with --offset\n",
+               v.size(), lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+}
 
 void print_summary(const pept::TrackResult& r, const pept::TrackSettings& s, std::size_t in) {
   const pept::FovResult& f = r.fov;
@@ -44,6 +62,7 @@ void print_summary(const pept::TrackResult& r, const pept::TrackSettings& s, std
         "%zu with data, %zu samples outside\n",
         g.nx, g.ny, g.nz, g.spacing[0], g.spacing[1], g.spacing[2], g.origin[0], g.origin[1],
         g.origin[2], filled, r.map->outside);
+    if (filled == 0 && r.map->outside > 0) warn_all_outside(r.velocity);
     const pept::Profiles& p = *r.profiles;
     for (std::size_t k = 0; k < p.at.size(); ++k) {
       std::int64_t n = 0;

@@ -147,7 +147,10 @@ int run(const Options& o, const std::string& command_line) {
         "  pass       %dx%d px: %zu vectors, %zu without signal, %zu rejected, %zu replaced\n",
         r.window, r.window, r.vectors, r.no_signal, r.rejected, r.replaced);
   std::printf("  grid       %d x %d vectors, %.0f %% overlap, %s, validation %s\n", grid.nx,
-              grid.ny, 100 * o.overlap, o.deform ? "window deformation" : "window offset",
+              grid.ny, 100 * o.overlap,
+              totals.size() < 2 ? "one pass"
+              : o.deform        ? "window deformation"
+                                : "window offset",
               validation_name(settings.validation.method));
   std::printf(
       "  accepted   %.1f %% of vectors; design rules met: N_I F_I F_O > 7 by %.1f %%, "

@@ -29,10 +29,11 @@ struct Options {
   apps::CommonOptions common;
 };
 
+// Without --segment the whole record is one segment, under the window asked for.
 Spectrum compute(const Signal& s, const Options& o) {
-  if (o.segment <= 0) return power_spectrum(s.value, s.sample_rate);
-  const auto length = static_cast<std::size_t>(std::llround(o.segment * s.sample_rate));
   const Window w = parse_window(o.window);
+  if (o.segment <= 0) return averaged_spectrum(s.value, s.sample_rate, s.value.size(), 0.0, w);
+  const auto length = static_cast<std::size_t>(std::llround(o.segment * s.sample_rate));
   const double overlap = o.overlap >= 0 ? o.overlap : (w == Window::kHann ? 0.5 : 0.0);
   return averaged_spectrum(s.value, s.sample_rate, length, overlap, w);
 }
@@ -55,6 +56,8 @@ void print_summary(const SpectrumRecord& r, const std::string& output) {
 int run(const Options& o, const std::string& command_line) {
   if (o.bin_width > 0 && o.rescale_to > 0)
     throw InputError("", "--bin-width/--rescale-to", "expected one of the two, not both");
+  if (o.overlap >= 0 && o.segment <= 0)
+    throw InputError("", "--overlap", "expected --segment too: a whole record does not overlap");
   schema::check_can_write(o.output, o.common.force);
   if (!o.plot.empty()) schema::check_can_write(o.plot, o.common.force);
 
@@ -136,7 +139,9 @@ int main(int argc, char** argv) {
                  "Welch/Bartlett averaging over segments of this length [s]")
       ->check(apps::kPositive);
   app.add_option("--overlap", o.overlap, "Segment overlap fraction (default 0.5 hann, 0 rect)");
-  app.add_option("--window", o.window, "Segment window: rect | hann")->default_str("rect");
+  app.add_option("--window", o.window,
+                 "Window of each segment (of the whole record without --segment): rect | hann")
+      ->default_str("rect");
   app.add_option("--plot", o.plot, "Also write a PNG plot of the spectrum");
   const std::string cmd = apps::command_line(argc, argv);
   return apps::run_tool(app, argc, argv, [&] { return run(o, cmd); });

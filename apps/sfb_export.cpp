@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
       if (std::filesystem::is_directory(pvd_dir))  // else export_pvd creates it: nothing to lose
         for (const auto& p : pvd_files) schema::check_can_write(p, common.force);
     }
-    if (xdmf) std::cout << "wrote " << schema::write_xdmf_sidecar(file, common.force) << "\n";
+    if (xdmf) {
+      const std::string written = schema::write_xdmf_sidecar(file, common.force);
+      std::cout << "wrote " << written << "\n";  // only once written: nothing on a failure
+    }
     if (!pvd_dir.empty()) {
       sfb::apps::Progress progress("sfb-export", common.quiet);
       const auto pvds =

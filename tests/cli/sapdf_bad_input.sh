@@ -28,6 +28,10 @@ expect 2 "fake.h5: expected an HDF5 file" -- "$dir/fake.h5:/observables/x" -o "$
 expect 2 "skipping" -- "$dir/good.csv" -o "$dir/out.h5" --skip 10
 expect 2 "one of the two" -- "$dir/good.csv" -o "$dir/out.h5" --bin-width 1 --rescale-to 1
 expect 2 "window" -- "$dir/good.csv" -o "$dir/out.h5" --segment 0.05 --window kaiser
+expect 2 "overlap: expected --segment too" -- "$dir/good.csv" -o "$dir/out.h5" --overlap 0.3
+# Without --segment the window applies to the whole record (it was silently rect).
+"$bin/sapdf" "$dir/good.csv" -o "$dir/hann.h5" --window hann | grep -q "1 segment(s), hann window" ||
+  { echo "FAIL: --window hann without --segment"; fail=$((fail + 1)); }
 expect 2 "required" -- "$dir/good.csv"
 # Option values out of range or not finite are refused, not taken as the default.
 expect 2 "rate: expected a positive number, got '0'" -- "$dir/onecol.txt" -o "$dir/out.h5" --rate 0

@@ -58,13 +58,14 @@ await_checkpoint() {
 }
 
 # Interrupt part-way with SIGINT, then restart.
-OMP_NUM_THREADS=1 "$bin/dpm-run" -q small.toml -o cut.h5 &
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q small.toml -o cut.h5 2>interrupt.err &
 pid=$!
 await_checkpoint $pid cut.h5.checkpoint.h5
 kill -INT $pid
 wait $pid
 status=$?
 check "SIGINT exits 0 (status $status)" "[ $status -eq 0 ]"
+check "the hint to continue keeps the -o" "grep -q 'continue with: dpm-run small.toml -o cut.h5 --restart' interrupt.err"
 check "interrupted file says so" "h5dump -d /parameters/status cut.h5 2>/dev/null | grep -q interrupted"
 OMP_NUM_THREADS=1 "$bin/dpm-run" -q small.toml -o cut.h5 --restart
 check "restart completes" "h5dump -d /parameters/status cut.h5 | grep -q complete"
