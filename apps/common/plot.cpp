@@ -44,7 +44,7 @@ void write_plot_png(const PlotSpec& spec, const std::string& path) {
   y1 += 0.05 * (y1 - y0);
 
   cv::Mat img(spec.height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int left = 90, right = 20, top = 40, bottom = 60;
+  const int left = 90, right = 20, top = 60, bottom = 60;  // the title, then the y label, above
   const int w = spec.width - left - right, h = spec.height - top - bottom;
   auto px = [&](double x) { return left + static_cast<int>((x - x0) / (x1 - x0) * w); };
   auto py = [&](double y) { return top + h - static_cast<int>((y - y0) / (y1 - y0) * h); };
@@ -60,9 +60,9 @@ void write_plot_png(const PlotSpec& spec, const std::string& path) {
     cv::putText(img, label(t), {5, py(t) + 5}, font, 0.45, ink);
   }
   cv::rectangle(img, {left, top}, {left + w, top + h}, ink);
-  cv::putText(img, spec.title, {left, 25}, font, 0.6, ink);
+  cv::putText(img, spec.title, {left, 24}, font, 0.6, ink);
   cv::putText(img, spec.x_label, {left + w / 2 - 40, spec.height - 15}, font, 0.5, ink);
-  cv::putText(img, spec.y_label, {5, top - 8}, font, 0.45, ink);
+  cv::putText(img, spec.y_label, {5, top - 10}, font, 0.45, ink);
 
   for (std::size_t c = 0; c < spec.curves.size(); ++c) {
     const Curve& curve = spec.curves[c];
