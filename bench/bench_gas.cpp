@@ -10,9 +10,9 @@
 // correctors, OpenMP threads. Counters: pressure and momentum iterations per step and the
 // share of each part of the step. Plus the accuracy-vs-cost rows of docs/accuracy-vs-cost.md
 // (plane Poiseuille flow at 8, 16, 32 cells across).
-// Run: OMP_PROC_BIND=false build-gas/bench/bench_gas --benchmark_min_time=2
+// Run: OMP_PROC_BIND=false build/bench/bench_gas --benchmark_min_time=2
 // Instructions per step (repeatable on a shared machine): valgrind --tool=callgrind
-//   --toggle-collect='*measured_step*' build-gas/bench/bench_gas --benchmark_filter=...
+//   --toggle-collect='*measured_step*' build/bench/bench_gas --benchmark_filter=...
 //   --benchmark_min_time=0.01; inclusive Ir of measured_step / its call count.
 #include <benchmark/benchmark.h>
 
