@@ -11,7 +11,27 @@
 #include "sfb/dpm/touching_pairs.hpp"
 #include "verlet_pass.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace sfb::dpm {
+
+namespace {
+
+// This thread's share [first, end) of n particles under OpenMP's static schedule (chunks of
+// ceil(n / team), in thread order): the particles its `omp for schedule(static)` loops touch.
+std::pair<std::size_t, std::size_t> static_share(std::size_t n) {
+  std::size_t t = 0, team = 1;
+#ifdef _OPENMP
+  t = static_cast<std::size_t>(omp_get_thread_num());
+  team = static_cast<std::size_t>(omp_get_num_threads());
+#endif
+  const std::size_t chunk = (n + team - 1) / team;
+  return {std::min(n, t * chunk), std::min(n, (t + 1) * chunk)};
+}
+
+}  // namespace
 
 SoftSphereSolver::SoftSphereSolver(ParticleState& particles, const BoxWalls& box,
                                    const ContactTable& table, std::vector<int> species_material,
@@ -245,9 +265,28 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
     const PairSources sources{spheres,         motion,           owner, neighbor, nl.histories(),
                               nl.sqrt_m_abs(), nl.pair_classes()};
 
+    // Each thread takes the slabs that begin in its static share of the particles, so the
+    // records it writes here are mostly those its static loops before and after write too:
+    // handed out dynamically, a slab's forces were written by one core and read by the other,
+    // and two threads ran the default demo's 3,000 beads slower than one.
+    auto first_slab_from = [&](std::size_t particle) {  // the first slab starting there or later
+      std::size_t lo = 0, hi = ranges;
+      while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (static_cast<std::size_t>(range_start(mid)) < particle)
+          lo = mid + 1;
+        else
+          hi = mid;
+      }
+      return lo;
+    };
+    const auto [share_first, share_end] = static_share(n);
+    const std::size_t slab_first = first_slab_from(share_first),
+                      slab_end = first_slab_from(share_end);
     for (std::size_t parity = 0; parity < 2; ++parity) {
-#pragma omp for schedule(dynamic, 1)
-      for (std::size_t s = parity; s < ranges; s += 2) {
+      // Slabs of one parity never touch each other's particles; after each parity the team
+      // waits.
+      for (std::size_t s = slab_first + (slab_first % 2 != parity); s < slab_end; s += 2) {
         worst = {};
         int contacts = 0;
         const std::int32_t first = range_start(s), end = range_start(s + 1);
@@ -302,6 +341,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
         slab_worst_[s] = worst;
         slab_contacts_[s] = contacts;
       }
+#pragma omp barrier
     }
 
     if (half_kick != 0) {
