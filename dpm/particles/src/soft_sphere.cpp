@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "contact_batch.hpp"
 #include "parallel_threshold.hpp"
@@ -19,16 +20,18 @@ namespace sfb::dpm {
 
 namespace {
 
-// This thread's share [first, end) of n particles under OpenMP's static schedule (chunks of
-// ceil(n / team), in thread order): the particles its `omp for schedule(static)` loops touch.
+// This thread's share [first, end) of n particles as GCC splits a `schedule(static)` loop
+// (the first n % team threads one more than the others, in thread order): the particles its
+// per-particle loops touch.
 std::pair<std::size_t, std::size_t> static_share(std::size_t n) {
   std::size_t t = 0, team = 1;
 #ifdef _OPENMP
   t = static_cast<std::size_t>(omp_get_thread_num());
   team = static_cast<std::size_t>(omp_get_num_threads());
 #endif
-  const std::size_t chunk = (n + team - 1) / team;
-  return {std::min(n, t * chunk), std::min(n, (t + 1) * chunk)};
+  const std::size_t q = n / team, r = n % team;
+  const std::size_t first = t * q + std::min(t, r);
+  return {first, first + q + (t < r ? 1 : 0)};
 }
 
 }  // namespace
@@ -210,7 +213,7 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
   ContactHistory* wall_history = wall_history_.data();
   const double max_frac = settings_.max_overlap_fraction;
   const Vec3 lower = box_.lower, upper = box_.upper;
-  slab_worst_.assign(ranges, {});
+  slab_worst_.assign(ranges, {});  // (empty slabs after the last particle are never visited)
   slab_contacts_.assign(ranges, 0);
 
 #pragma omp parallel if (n >= detail::kSoftSphereParallelMin)
@@ -266,7 +269,8 @@ void SoftSphereSolver::forces_and_kick(double dt, double half_kick) {
                               nl.sqrt_m_abs(), nl.pair_classes()};
 
     // Each thread takes the slabs that begin in its static share of the particles, so the
-    // records it writes here are mostly those its static loops before and after write too:
+    // records it writes here are mostly those its static loops before and after write too
+    // (a slab's pairs also reach into the next slab, and a slab may cross a share's end):
     // handed out dynamically, a slab's forces were written by one core and read by the other,
     // and two threads ran the default demo's 3,000 beads slower than one.
     auto first_slab_from = [&](std::size_t particle) {  // the first slab starting there or later

@@ -79,7 +79,8 @@ TEST(SoftSphere, ElasticFrictionlessGasKeepsItsEnergy) {
 
 // Same scene, same seed: bit-identical states with 1 and 2 threads, over rebuilds and
 // re-sorting (each particle sums its contacts in a fixed order, neighbor_list.hpp).
-TEST(SoftSphere, OneAndTwoThreadsGiveIdenticalResults) {
+// Three threads split the 4,913 spheres unevenly (1,638, 1,638, 1,637), and the slabs by them.
+TEST(SoftSphere, OneTwoAndThreeThreadsGiveIdenticalResults) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     ContactTable table({"glass"}, {0.9, 0.1, 0.33}, 1e4);
@@ -90,15 +91,17 @@ TEST(SoftSphere, OneAndTwoThreadsGiveIdenticalResults) {
     EXPECT_GT(solver.counters().rebuilds, 2u);
     return p;
   };
-  const ParticleState one = run(1), two = run(2);
+  const ParticleState one = run(1), two = run(2), three = run(3);
   omp_set_num_threads(omp_get_num_procs());
-  ASSERT_EQ(one.size(), two.size());
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    ASSERT_EQ(one.id[i], two.id[i]);
-    ASSERT_EQ(one.position[i].x, two.position[i].x) << i;
-    ASSERT_EQ(one.position[i].z, two.position[i].z) << i;
-    ASSERT_EQ(one.velocity[i].y, two.velocity[i].y) << i;
-    ASSERT_EQ(one.omega[i].x, two.omega[i].x) << i;
+  for (const ParticleState* other : {&two, &three}) {
+    ASSERT_EQ(one.size(), other->size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      ASSERT_EQ(one.id[i], other->id[i]);
+      ASSERT_EQ(one.position[i].x, other->position[i].x) << i;
+      ASSERT_EQ(one.position[i].z, other->position[i].z) << i;
+      ASSERT_EQ(one.velocity[i].y, other->velocity[i].y) << i;
+      ASSERT_EQ(one.omega[i].x, other->omega[i].x) << i;
+    }
   }
 }
 
