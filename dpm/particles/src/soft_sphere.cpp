@@ -139,16 +139,19 @@ double SoftSphereSolver::kick_and_drift(double dt, double closing_kick) {
       p_.omega.data(),       p_.force.data(),
       p_.torque.data(),      p_.inv_mass.data(),
       p_.inv_inertia.data(), neighbors_.built_for(n) ? neighbors_.built_positions() : nullptr};
-  constexpr std::size_t kBlock = 2048;  // particles per task, a multiple of four
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
   double max_d2 = 0;
   bool outside = false;
-  // clang-format off
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(|| : outside) if (n >= detail::kSoftSphereParallelMin)
-  // clang-format on
-  for (std::size_t k = 0; k < blocks; ++k) {
-    const DriftResult r = kick_and_drift_range(arrays, k * kBlock, std::min(n, (k + 1) * kBlock),
-                                               dt, closing_kick, box_);
+  // Each thread its static share of the particles, as in forces_and_kick (its boundaries down to
+  // a multiple of four, for the four-particle groups): the records stay with one core. (Blocks
+  // of 2,048 gave 3,000 particles to the threads as 2,048 and 952.)
+#pragma omp parallel reduction(max       \
+                               : max_d2) \
+    reduction(||                         \
+              : outside) if (n >= detail::kSoftSphereParallelMin)
+  {
+    const auto [first, end] = static_share(n);
+    const std::size_t begin4 = first & ~std::size_t{3}, end4 = end == n ? n : end & ~std::size_t{3};
+    const DriftResult r = kick_and_drift_range(arrays, begin4, end4, dt, closing_kick, box_);
     max_d2 = std::max(max_d2, r.max_d2);
     outside = outside || r.outside;
   }
