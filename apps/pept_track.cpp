@@ -1,6 +1,6 @@
 // pept-process track: positions (located here from LoRs if need be) -> smoothed track,
 // 6-point velocities, velocity map (eq. 6.1), profiles, circulation cycles.
-#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "sfb/core/error.hpp"
 #include "sfb/pept/input.hpp"
 #include "sfb/pept/pept_output.hpp"
+#include "sfb/pept/velocity_map.hpp"
 #include "sfb/schema/output.hpp"
 
 namespace sfb::apps::pept_cli {
@@ -27,17 +28,12 @@ struct TrackArgs {
 // they are.
 void warn_all_outside(const pept::VelocitySamples& v) {
   if (v.position.empty()) return;
-  pept::Vec3 lo = v.position.front(), hi = lo;
-  for (const pept::Vec3& x : v.position)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], x[a]);
-      hi[a] = std::max(hi[a], x[a]);
-    }
+  const std::array<double, 6> b = pept::bounding_box(v.position);
   std::fprintf(stderr,
                "pept-process track: warning: all %zu velocity samples fall outside --box; they "
                "span x %.4g..%.4g, y %.4g..%.4g, z %.4g..%.4g m in the lab frame: set --box "
                "around them, or place the camera with --offset\n",
-               v.size(), lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+               v.size(), b[0], b[1], b[2], b[3], b[4], b[5]);
 }
 
 void print_summary(const pept::TrackResult& r, const pept::TrackSettings& s, std::size_t in) {

@@ -159,6 +159,10 @@ Location Reader::where(std::string_view key) const {
   return v != nullptr ? v->where() : where_;
 }
 
+std::string Reader::place_of(std::string_view key) const {
+  return place(where(key));
+}
+
 void Reader::fail(std::string_view key, const std::string& message) const {
   throw InputError(file(), place(where(key)), "key " + show_key(key) + ": " + message);
 }

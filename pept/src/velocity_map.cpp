@@ -43,6 +43,20 @@ CellAverages averages(std::size_t bins, const std::vector<std::ptrdiff_t>& bin,
 
 }  // namespace
 
+std::array<double, 6> bounding_box(std::span<const Vec3> positions) {
+  std::array<double, 6> box{};
+  for (int a = 0; a < 3; ++a) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& p : positions) {
+      lo = std::min(lo, p[a]);
+      hi = std::max(hi, p[a]);
+    }
+    box[2 * a] = lo;
+    box[2 * a + 1] = hi;
+  }
+  return box;
+}
+
 schema::Grid make_grid(const GridSpec& spec, std::span<const Vec3> positions) {
   schema::Grid g;
   std::array<double, 6> box{};
@@ -54,13 +68,9 @@ schema::Grid make_grid(const GridSpec& spec, std::span<const Vec3> positions) {
   } else {
     if (!(spec.cell_size > 0)) throw InputError("", "--cell-size", "expected a positive size");
     if (positions.empty()) throw InputError("", "--box", "no positions to size the grid from");
+    const std::array<double, 6> span = bounding_box(positions);
     for (int a = 0; a < 3; ++a) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (const Vec3& p : positions) {
-        lo = std::min(lo, p[a]);
-        hi = std::max(hi, p[a]);
-      }
-      const double d = spec.cell_size;
+      const double lo = span[2 * a], hi = span[2 * a + 1], d = spec.cell_size;
       box[2 * a] = (std::ceil(lo / d) - 1) * d;  // strictly below lo: cells are (lo, hi]
       box[2 * a + 1] = std::max(std::ceil(hi / d), std::ceil(lo / d)) * d;
     }

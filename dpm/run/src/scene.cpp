@@ -80,9 +80,8 @@ void read_placement(const Reader& top, Scene& s) {
   if (r.has("lower")) p.lower = vec3(r, "lower", D::kLength);
   if (r.has("upper")) p.upper = vec3(r, "upper", D::kLength);
   p.spacing = r.quantity("spacing", D::kLength, 0.0, Range::non_negative());
-  auto at = [](const config::Location& l) { return l.line > 0 ? l.str() : std::string(); };
-  p.region_at = at(r.where("upper"));
-  p.spacing_at = at(r.where("spacing"));
+  p.region_at = r.place_of("upper");
+  p.spacing_at = r.place_of("spacing");
   if (p.method == PlacementSpec::Method::kFile) {
     p.file = r.string("file");
     const std::filesystem::path base = std::filesystem::path(s.file).parent_path();

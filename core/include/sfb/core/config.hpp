@@ -189,6 +189,9 @@ class Reader {
   const Value* value(std::string_view key) const;
   // Where the key's value is, or this table's place if the key is absent.
   Location where(std::string_view key) const;
+  // The same as an InputError's place ("line L, column C"; empty at the top level), for
+  // messages raised later about the key.
+  std::string place_of(std::string_view key) const;
   // Throws an InputError at the key's value: "file: line L, column C: key 'k': message".
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 

@@ -24,6 +24,9 @@ struct GridSpec {
   double cell_size = 0.01;                          // m, when cells are not given
 };
 
+// The positions' bounding box, xmin xmax ymin ymax zmin zmax (as GridSpec::box), m; not empty.
+std::array<double, 6> bounding_box(std::span<const Vec3> positions);
+
 // The grid of `spec`; without a box, the positions' bounding box grown to whole cells.
 schema::Grid make_grid(const GridSpec& spec, std::span<const Vec3> positions);
 
