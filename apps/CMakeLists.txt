@@ -14,9 +14,9 @@ endfunction()
 
 sfb_tool(sfb-inspect SOURCES sfb_inspect.cpp LIBS sfb::schema)
 
-add_library(sfb_plot common/plot.cpp common/map_plot.cpp)
+add_library(sfb_plot common/plot.cpp common/map_plot.cpp common/png_file.cpp)
 target_include_directories(sfb_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sfb_plot PUBLIC sfb::core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(sfb_plot PUBLIC sfb::core PRIVATE opencv_core opencv_imgproc ZLIB::ZLIB)
 target_include_directories(sfb_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 sfb_tool(sapdf SOURCES sapdf.cpp LIBS sfb::spectra sfb::schema sfb_plot)

@@ -8,6 +8,7 @@ packages=(
   libomp-dev          # LLVM's OpenMP runtime, which the GCC build links (cmake/SfbDependencies.cmake)
   libeigen3-dev
   libhdf5-dev hdf5-tools
+  zlib1g-dev          # the plots' PNG writer (apps/common/png_file.cpp)
   libopencv-dev
   libfftw3-dev
   libvtk9-dev

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/png_file.hpp"
@@ -131,14 +130,6 @@ void write_plot_png(const PlotSpec& spec, const std::string& path) {
   }
 
   write_png_atomically(img, path);
-}
-
-void write_png_atomically(const cv::Mat& img, const std::string& path) {
-  const std::string partial = path + ".partial.png";
-  if (!cv::imwrite(partial, img)) throw RuntimeError(path + ": cannot write the PNG");
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw RuntimeError(path + ": cannot rename the PNG into place: " + ec.message());
 }
 
 }  // namespace sfb::apps

@@ -5,6 +5,9 @@
 
 namespace sfb::apps {
 
+// The PNG file's bytes of an 8-bit grey or BGR image.
+std::string encode_png(const cv::Mat& img);
+
 void write_png_atomically(const cv::Mat& img, const std::string& path);
 
 }  // namespace sfb::apps

@@ -1,5 +1,6 @@
 #include "sfb/pept/lor_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sfb/core/error.hpp"
@@ -52,6 +53,7 @@ LorRecording from_adac(const PeptText& text, const AdacHeader& h, const LorReadO
   const auto& c = text.table.columns;
   const std::size_t n = text.table.rows();
   allocate(r.lors, n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     r.lors.time[i] = 1e-3 * c[0][i];
     r.lors.start[i] = frame.to_lab({1e-3 * c[1][i], 1e-3 * c[2][i], 0.0});
@@ -73,6 +75,7 @@ LorRecording from_csv(const PeptText& text, const LorReadOptions& o) {
   const auto& c = text.table.columns;
   const std::size_t n = text.table.rows();
   allocate(r.lors, n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     r.lors.time[i] = ts * c[0][i];
     r.lors.start[i] = frame.to_lab({ls * c[1][i], ls * c[2][i], ls * c[3][i]});
@@ -100,14 +103,19 @@ InputFormat parse_input_format(const std::string& name) {
 void check_lors(const LorSet& l, const std::string& file,
                 const std::function<std::string(std::size_t)>& place_of) {
   if (l.size() == 0) throw InputError(file, "", "expected lines of response, found none");
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    if (i > 0 && l.time[i] < l.time[i - 1])
-      throw InputError(file, place_of(i),
-                       "expected non-decreasing times, found " + std::to_string(l.time[i]) +
-                           " s after " + std::to_string(l.time[i - 1]) + " s");
-    if (norm(l.end[i] - l.start[i]) == 0)
-      throw InputError(file, place_of(i), "expected the two ends of a line of response to differ");
-  }
+  const auto backwards = [&](std::size_t i) { return i > 0 && l.time[i] < l.time[i - 1]; };
+  const auto point = [&](std::size_t i) { return norm(l.end[i] - l.start[i]) == 0; };
+  std::size_t first_bad = l.size();  // searched on the threads, reported as one pass would
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::size_t i = 0; i < l.size(); ++i)
+    if (backwards(i) || point(i)) first_bad = std::min(first_bad, i);
+  if (first_bad == l.size()) return;
+  const std::size_t i = first_bad;
+  if (backwards(i))
+    throw InputError(file, place_of(i),
+                     "expected non-decreasing times, found " + std::to_string(l.time[i]) +
+                         " s after " + std::to_string(l.time[i - 1]) + " s");
+  throw InputError(file, place_of(i), "expected the two ends of a line of response to differ");
 }
 
 LorRecording lors_from_text(const PeptText& text, const LorReadOptions& o) {

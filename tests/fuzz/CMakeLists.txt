@@ -3,6 +3,7 @@
 #   fuzz_config      the scene/config parser and reader (core/config)
 #   fuzz_text_table  lab text tables (core/text_table)
 #   fuzz_pept        PEPT recordings as text: ADAC Forte, lines-of-response CSV, positions
+#   fuzz_pept_text   the PEPT text reader's fast paths against its general splitter
 #   fuzz_image       camera image files through imaging::FrameSource (piv, particle-detect)
 #   fuzz_hdf5        HDF5 files through sfb-inspect's reader (schema::check_file)
 #
@@ -47,5 +48,6 @@ endfunction()
 sfb_fuzz_target(fuzz_config SOURCE fuzz_config.cpp LIBS sfb::core MUTATIONS 20000)
 sfb_fuzz_target(fuzz_text_table SOURCE fuzz_text_table.cpp LIBS sfb::core MUTATIONS 20000)
 sfb_fuzz_target(fuzz_pept SOURCE fuzz_pept.cpp LIBS sfb::pept MUTATIONS 10000)
+sfb_fuzz_target(fuzz_pept_text SOURCE fuzz_pept_text.cpp LIBS sfb::pept MUTATIONS 10000)
 sfb_fuzz_target(fuzz_image SOURCE fuzz_image.cpp LIBS sfb::imaging MUTATIONS 5000)
 sfb_fuzz_target(fuzz_hdf5 SOURCE fuzz_hdf5.cpp LIBS sfb::schema MUTATIONS 500)

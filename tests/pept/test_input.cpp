@@ -9,6 +9,8 @@
 #include "sfb/core/error.hpp"
 #include "sfb/pept/input.hpp"
 #include "sfb/pept/pept_output.hpp"
+#include "sfb/pept/pept_text.hpp"
+#include "sfb/pept/threads.hpp"
 #include "sfb/schema/output.hpp"
 
 using namespace sfb::pept;
@@ -177,4 +179,56 @@ TEST(PeptInput, AdacHeaderIgnoresAnImpossibleSliceCount) {
     EXPECT_FALSE(parse_adac_header(std::string("Fixed slices: ") + count + " events/slice\n")
                      .events_per_slice)
         << count;
+}
+
+// Rows parsed in stretches on two threads (stretches of 64 bytes here) give the table of one
+// pass, and the first bad line of the file wins whichever stretch holds it.
+TEST(PeptInput, StretchesOnThreadsGiveTheTableOfOnePass) {
+  std::string text = kAdacHeader;
+  for (int i = 0; i < 400; ++i) {
+    text +=
+        std::to_string(i) + " " + std::to_string(i * 0.5) + "  " + std::to_string(-i) + "   7 \n";
+    if (i % 37 == 0) text += "# a comment\n\n";
+  }
+  const std::string path = write_file("stretches.txt", text);
+  set_thread_count(1);
+  const PeptText one = read_pept_text(path);
+  set_thread_count(2);
+  TextReadOptions small;
+  small.min_stretch_bytes = 64;
+  const PeptText two = read_pept_text(path, small);
+  set_thread_count(0);
+  ASSERT_EQ(one.table.rows(), 400u);
+  EXPECT_EQ(one.table.columns, two.table.columns);
+  EXPECT_EQ(one.table.line_of_row, two.table.line_of_row);
+  EXPECT_EQ(one.preamble, two.preamble);
+
+  // Two bad lines, one in each half: the message names the first.
+  std::string bad = text;
+  bad.replace(bad.find("\n50 "), 4, "\n5x ");
+  bad.replace(bad.find("\n350 "), 5, "\n35x ");
+  set_thread_count(2);
+  const std::string message = error_of([&] { read_pept_text(write_file("bad.txt", bad), small); });
+  set_thread_count(0);
+  EXPECT_NE(message.find("column 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("'5x'"), std::string::npos) << message;
+}
+
+// A cut last line is dropped with its line number when stretches are parsed on threads, and
+// refused with --strict.
+TEST(PeptInput, CutLastLineInTheLastStretch) {
+  std::string text = kAdacHeader;
+  for (int i = 0; i < 200; ++i) text += std::to_string(i) + " 1 2 3 4\n";
+  text += "200 1 2";
+  const std::string path = write_file("cut_stretches.txt", text);
+  TextReadOptions small;
+  small.min_stretch_bytes = 64;
+  set_thread_count(2);
+  const PeptText t = read_pept_text(path, small);
+  small.strict = true;
+  const std::string message = error_of([&] { read_pept_text(path, small); });
+  set_thread_count(0);
+  EXPECT_EQ(t.table.rows(), 200u);
+  EXPECT_EQ(t.truncated_line, 208);
+  EXPECT_NE(message.find("line 208"), std::string::npos) << message;
 }

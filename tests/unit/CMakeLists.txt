@@ -4,3 +4,5 @@ sfb_gtest(test_config SOURCES test_config.cpp LIBS sfb::core GTest::gmock LABEL 
 sfb_gtest(test_named_choices SOURCES test_named_choices.cpp
           LIBS sfb::core sfb::dpm_coupling sfb::dpm_gas sfb::dpm_droplets sfb::imaging
                sfb::validation LABEL unit)
+sfb_gtest(test_png_file SOURCES test_png_file.cpp
+          LIBS sfb_plot opencv_core opencv_imgcodecs LABEL unit)

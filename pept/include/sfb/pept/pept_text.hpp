@@ -19,10 +19,15 @@ struct PeptText {
 
 struct TextReadOptions {
   bool strict = false;  // refuse an incomplete last line instead of dropping it with a warning
+  // Rows are parsed in stretches of at least this many bytes, one per pept thread.
+  std::size_t min_stretch_bytes = std::size_t{1} << 20;
+  // Every row through the general splitter, the definition that the one-pass reading of the
+  // common row is tested against (tests/fuzz/fuzz_pept_text.cpp).
+  bool general_rows = false;
 };
 
-// Reads the whole file at once and parses it in place (std::from_chars); the same rules and
-// messages as sfb::read_text_table.
+// Reads the whole file at once and parses it in place (std::from_chars), on the pept threads;
+// the same rules and messages as sfb::read_text_table, the same result for any thread count.
 PeptText read_pept_text(const std::string& path, const TextReadOptions& options = {});
 
 // The ADAC Forte header (see ../shared/data/pept-fluidised-bed): "Separation= 600" (mm),
