@@ -24,6 +24,7 @@ add_library(sfb_pept
   src/synthetic_output.cpp
   src/threads.cpp
   src/tracers.cpp
+  src/several_tracers.cpp
   src/big_buffer.cpp
 )
 add_library(sfb::pept ALIAS sfb_pept)

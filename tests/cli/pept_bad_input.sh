@@ -24,6 +24,9 @@ printf 'f(opt) :  0.050\nFixed slices:    250 events/slice\n\n0.0\t190.0\t168.7\
 { printf '%s\n' "$header"; for i in $(seq 1 10); do echo "$i.0 190.0 168.7 346.3 142.8"; done; } >"$dir/short.txt"
 { printf '%s\n' "$header"; for i in $(seq 1 600); do
     echo "$i.0 $((200 + i % 97)).0 $((150 + i % 89)).0 $((300 - i % 83)).0 $((250 - i % 79)).0"; done; } >"$dir/good.txt"
+# Lines all perpendicular to the screens: parallel, so no two meet (no cutpoint, no point).
+{ printf '%s\n' "$header"; for i in $(seq 1 600); do
+    echo "$i.0 $((200 + i % 97)).0 $((150 + i % 89)).0 $((200 + i % 97)).0 $((150 + i % 89)).0"; done; } >"$dir/parallel.txt"
 { for i in $(seq 0 99); do echo "0.0$((i / 10))$((i % 10)),0.1,0.2,0.$((10 + i % 7))"; done; } >"$dir/pos.csv"
 echo "not hdf5" >"$dir/fake.h5"
 
@@ -45,6 +48,9 @@ expect 2 "name the group inside the file" -- track "$dir/fake.h5" -o "$dir/out.h
 expect 2 "\-\-axes: expected the lab axes" -- locate "$dir/good.txt" -o "$dir/out.h5" --axes xxz
 expect 2 "\-\-fopt: expected a fraction" -- locate "$dir/good.txt" -o "$dir/out.h5" --fopt 0
 expect 2 "\-\-overlap: expected an overlap smaller" -- locate "$dir/good.txt" -o "$dir/out.h5" --overlap 250
+expect 2 "\-\-tracers: expected 2 to 6 tracers" -- locate "$dir/good.txt" -o "$dir/out.h5" --tracers 7
+expect 2 "\-\-cluster-radius: expected a positive distance" -- locate "$dir/good.txt" -o "$dir/out.h5" --tracers 2 --cluster-radius 0
+expect 2 "parallel.txt: no tracer found" -- locate "$dir/parallel.txt" -o "$dir/out.h5" --tracers 2
 expect 2 "\-\-fov-z: expected ZMIN < ZMAX" -- track "$dir/pos.csv" -o "$dir/out.h5" --fov-z 0.3 0.1
 expect 2 "\-\-box: expected XMIN < XMAX" -- track "$dir/pos.csv" -o "$dir/out.h5" --box 0 1 0 1 1 0
 expect 2 "\-\-cutoff: expected a positive" -- track "$dir/pos.csv" -o "$dir/out.h5" --cutoff -1

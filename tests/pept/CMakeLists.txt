@@ -23,3 +23,6 @@ add_test(NAME pept.method_pept_reference
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pept_method_reference.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(pept.method_pept_reference PROPERTIES LABELS verification)
 sfb_gtest(test_pept_particle_map SOURCES test_particle_map.cpp LIBS sfb::pept LABEL verification)
+sfb_gtest(test_pept_several_tracers SOURCES test_several_tracers.cpp LIBS sfb::pept LABEL verification)
+target_compile_definitions(test_pept_several_tracers PRIVATE PEPT_PROCESS_BIN="$<TARGET_FILE:pept-process>")
+add_dependencies(test_pept_several_tracers pept-process)
