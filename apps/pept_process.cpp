@@ -2,11 +2,17 @@
 // 2.5.1, 6.4.2, 6.6), and a synthetic PEPT model for like-for-like comparisons with the
 // simulator. Subcommands locate | track | synth | compare | map |
 // compare-maps (docs/pept-process.md).
+#include <malloc.h>
 #include "common/cli.hpp"
 #include "pept_commands.hpp"
 #include "sfb/core/error.hpp"
 
 int main(int argc, char** argv) {
+  // The stages free and allocate large arrays in turn (text columns, lines, samples). Kept in
+  // the heap instead of returned to the system, freed memory serves the next stage without the
+  // page faults of fresh memory (costly on a virtual machine: 5 % of `locate` end to end).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   using namespace sfb::apps;
   CLI::App app{
       "PEPT processing (thesis 2.5, 6.4.2, 6.6): locate tracer positions from lines of "
