@@ -1,6 +1,7 @@
 // Coupled-run speed on the thesis's scenes, from a developed state (the scene run past its
 // start-up, created once and cached as a checkpoint beside the binary's working folder):
-//   build/bench/bench_coupled CASE [timed_seconds]
+//   build/bench/bench_coupled CASE [timed_seconds] [skin_m]   (skin: the Verlet skin of the timed
+//   stretch instead of the scene's; the contacts are the same, only the cost differs)
 //   CASE  case_a  scenes/pseudo2d_case_A.toml  developed 1.5 s, timed 0.1 s (soft spheres)
 //         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets)
 //         a1      scenes/3d_case_A1.toml       developed 0.2 s, timed 0.01 s (soft, 3-D)
@@ -10,6 +11,7 @@
 // rates; its last line is `min per simulated s: X`. Threads: OMP_NUM_THREADS.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -92,7 +94,7 @@ double anchor_rate() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_coupled case_a|g2|a1 [timed_seconds]\n");
+    std::fprintf(stderr, "usage: bench_coupled case_a|g2|a1 [timed_seconds] [skin_m]\n");
     return 2;
   }
   const BenchCase* c = nullptr;
@@ -103,6 +105,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double timed = argc > 2 ? std::atof(argv[2]) : c->timed;
+  const double skin = argc > 3 ? std::atof(argv[3]) : 0;  // m, 0: the scene's
   const std::string cache = std::string("developed_") + c->name + ".checkpoint.h5";
   // One scene (its duration past any stretch) for the cached state and every timed stretch.
   Scene scene = scene_of(*c, c->developed + 100);
@@ -122,7 +125,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_coupled: %s is of another stretch; remove it\n", cache.c_str());
     return 2;
   }
+  if (skin > 0 && sim.soft_spheres()) sim.soft_spheres()->set_skin(skin);
   const StageTimes before = sim.stages();
+  const SoftSphereCounters counted =
+      sim.soft_spheres() ? sim.soft_spheres()->counters() : SoftSphereCounters{};
   const auto timed_steps = static_cast<std::int64_t>(std::llround(timed / scene.flow_dt));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.steps() < developed_steps + timed_steps) sim.step();
@@ -149,6 +155,16 @@ int main(int argc, char** argv) {
               rate, sim.soft_spheres() ? "soft sub-steps" : "flow steps",
               resident_bytes() / static_cast<double>(n),
               static_cast<unsigned long long>(sfb::bench::checksum(sim.particles())));
+  if (const SoftSphereSolver* soft = sim.soft_spheres()) {
+    const SoftSphereCounters& c = soft->counters();
+    const double steps = static_cast<double>(c.steps - counted.steps);
+    std::printf(
+        "  neighbour list: a rebuild every %.1f sub-steps, %.2f pairs evaluated per "
+        "particle-step\n",
+        steps / std::max<double>(1, static_cast<double>(c.rebuilds - counted.rebuilds)),
+        static_cast<double>(c.pair_evaluations - counted.pair_evaluations) /
+            (steps * static_cast<double>(n)));
+  }
   const double anchor = anchor_rate();
   std::printf("  anchor bed %.3g particle-steps/s; coupled / anchor %.3f\n", anchor, rate / anchor);
   std::printf("min per simulated s: %.2f\n", wall / simulated / 60);

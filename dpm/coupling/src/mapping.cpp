@@ -42,6 +42,79 @@ double half_width(const KernelSpec& k, double d) {
   return 0;
 }
 
+// The nodes a profile on [lo, hi] covers, with their bounds [u, v]: cells [i h, (i + 1) h],
+// or interior faces 1..n-1 at i h, the first and last with the half-cells at the walls; f(node,
+// u, v) in ascending order.
+template <class F>
+inline void for_nodes(double lo, double hi, double h, int n, double len, bool faces, F&& f) {
+  const int first = faces ? std::clamp(static_cast<int>(std::floor(lo / h + 0.5)), 1, n - 1)
+                          : std::clamp(static_cast<int>(std::floor(lo / h)), 0, n - 1);
+  const int last = faces ? std::clamp(static_cast<int>(std::floor(hi / h + 0.5)), 1, n - 1)
+                         : std::clamp(static_cast<int>(std::floor(hi / h)), 0, n - 1);
+  for (int i = first; i <= last; ++i) {
+    if (faces)
+      f(i - 1, i == 1 ? 0.0 : (i - 0.5) * h, i == n - 1 ? len : (i + 0.5) * h);
+    else
+      f(i, i * h, (i + 1) * h);
+  }
+}
+
+// The weights of a profile of half-width r centred at xc in [0, len], folded back into the box
+// by images (centres 2kL + xc and 2kL - xc whose support reaches into it). Every value is a
+// parameter or a local, so that it stays in a register: a value written to memory as one double
+// and read back with its neighbour as a pair stalls the load, once per bound.
+template <class Cdf, class Emit>
+void folded_weights(Cdf cdf, double xc, double r, double h, int n, double len, bool faces,
+                    Emit& emit) {
+  // Away from the walls the particle is its only image; a profile narrower than the box needs
+  // at most its mirror in the nearer wall; a wider one, every image that reaches in.
+  double centres[3];
+  int images = 0;
+  if (xc - r >= 0 && xc + r <= len) {
+    centres[images++] = xc;
+  } else if (r < len) {
+    centres[images++] = xc;
+    if (xc - r < 0) centres[images++] = -xc;
+    if (xc + r > len) centres[images++] = 2 * len - xc;
+  }
+  // A node's upper bound is the next node's lower one (the same bits: integers and halves times
+  // h), so the images' cdf there is kept for it: one cdf per bound, not two.
+  double upper[3] = {}, upper_at = NAN;
+  const double lo = std::max(0.0, xc - r), hi = std::min(len, xc + r);
+  if (images == 1) {  // the common case, in registers
+    // Each node's lower bound is the upper bound of the node before (upper_at below).
+    double up = 0;
+    bool first = true;
+    const double c = centres[0];
+    for_nodes(lo, hi, h, n, len, faces, [&](int node, double u, double v) {
+      const double lower = first ? cdf(u - c, r) : up;
+      first = false;
+      up = cdf(v - c, r);
+      const double w = 0.0 + (up - lower);
+      if (w > 0) emit(node, w);
+    });
+    return;
+  }
+  const int kmin = images ? 0 : static_cast<int>(std::floor((-r - xc) / (2 * len))) - 1;
+  const int kmax = images ? -1 : static_cast<int>(std::ceil((len + r + xc) / (2 * len))) + 1;
+  for_nodes(lo, hi, h, n, len, faces, [&](int node, double u, double v) {
+    double m = 0;
+    for (int k = 0; k < images; ++k) {
+      const double lower = u == upper_at ? upper[k] : cdf(u - centres[k], r);
+      upper[k] = cdf(v - centres[k], r);
+      m += upper[k] - lower;
+    }
+    upper_at = v;
+    for (int k = kmin; k <= kmax; ++k) {  // no image kept above: every one that reaches in
+      for (const double c : {2 * k * len + xc, 2 * k * len - xc}) {
+        if (c + r <= 0 || c - r >= len) continue;
+        m += cdf(v - c, r) - cdf(u - c, r);
+      }
+    }
+    if (m > 0) emit(node, m);
+  });
+}
+
 }  // namespace
 
 const NamedChoice<KernelSpec::Shape>& kernel_shapes() {
@@ -96,64 +169,10 @@ template <class Cdf, class Emit>
 void Mapping::profile_weights(Cdf cdf_of, int axis, double x, double d_p, bool faces,
                               Emit&& emit) const {
   const int n = grid_.cells[static_cast<std::size_t>(axis)];
-  const double h = grid_.spacing[axis], len = n * h;
-  const double xc = x - grid_.origin[axis];
-  const double r = half_width(kernel_, d_p);
   if (faces && n < 2) return;  // no interior faces along this axis: nothing to carry the value
-  // Folding by images: centres 2kL + x and 2kL - x whose support reaches into [0, L]. Away
-  // from the walls the particle is its only image; a profile narrower than the box needs at
-  // most its mirror in the nearer wall.
-  auto cdf = [&](double t) { return cdf_of(t, r); };
-  double centres[8];
-  int images = 0;
-  if (xc - r >= 0 && xc + r <= len) {
-    centres[images++] = xc;
-  } else if (r < len) {
-    centres[images++] = xc;
-    if (xc - r < 0) centres[images++] = -xc;
-    if (xc + r > len) centres[images++] = 2 * len - xc;
-  }
-  // The profile's mass between u and v. A node's upper bound is the next node's lower one (the
-  // same bits: integers and halves times h), so the images' cdf there is kept for it: one cdf
-  // per bound, not two.
-  double cdf_upper[8] = {}, upper_at = NAN;
-  auto mass = [&](double u, double v) {
-    double m = 0;
-    for (int c = 0; c < images; ++c) {
-      const double lower = u == upper_at ? cdf_upper[c] : cdf(u - centres[c]);
-      cdf_upper[c] = cdf(v - centres[c]);
-      m += cdf_upper[c] - lower;
-    }
-    upper_at = v;
-    if (images > 0) return m;
-    const int kmin = static_cast<int>(std::floor((-r - xc) / (2 * len))) - 1;
-    const int kmax = static_cast<int>(std::ceil((len + r + xc) / (2 * len))) + 1;
-    for (int k = kmin; k <= kmax; ++k) {
-      for (double c : {2 * k * len + xc, 2 * k * len - xc}) {
-        if (c + r <= 0 || c - r >= len) continue;
-        m += cdf(v - c) - cdf(u - c);
-      }
-    }
-    return m;
-  };
-  const double lo = std::max(0.0, xc - r), hi = std::min(len, xc + r);
-  if (!faces) {
-    const int first = std::clamp(static_cast<int>(std::floor(lo / h)), 0, n - 1);
-    const int last = std::clamp(static_cast<int>(std::floor(hi / h)), 0, n - 1);
-    for (int i = first; i <= last; ++i) {
-      const double w = mass(i * h, (i + 1) * h);
-      if (w > 0) emit(i, w);
-    }
-    return;
-  }
-  // Interior faces 1..n-1 at i h; the first and last take the half-cells at the walls.
-  const int first = std::clamp(static_cast<int>(std::floor(lo / h + 0.5)), 1, n - 1);
-  const int last = std::clamp(static_cast<int>(std::floor(hi / h + 0.5)), 1, n - 1);
-  for (int i = first; i <= last; ++i) {
-    const double u = i == 1 ? 0.0 : (i - 0.5) * h, v = i == n - 1 ? len : (i + 0.5) * h;
-    const double w = mass(u, v);
-    if (w > 0) emit(i - 1, w);
-  }
+  const double h = grid_.spacing[axis];
+  folded_weights(cdf_of, x - grid_.origin[axis], half_width(kernel_, d_p), h, n, n * h, faces,
+                 emit);
 }
 
 void Mapping::weights_1d(int axis, double x, double d_p, bool faces,

@@ -37,6 +37,11 @@ class NeighborList {
   std::size_t pairs() const { return neighbor_.size(); }
   std::size_t rebuilds() const { return rebuilds_; }
   double skin() const { return skin_; }
+  // A new skin; the list is due for a rebuild (built_for fails), which keeps the histories.
+  void set_skin(double skin) {
+    skin_ = skin;
+    built_at_.clear();
+  }
   std::size_t slabs() const { return slab_start_.empty() ? 0 : slab_start_.size() - 1; }
   // Particles [slab_start(s), slab_start(s + 1)) form slab s.
   std::int32_t slab_start(std::size_t s) const { return slab_start_[s]; }

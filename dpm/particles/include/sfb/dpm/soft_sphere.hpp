@@ -56,6 +56,9 @@ class SoftSphereSolver final : public ParticleCollisions {
   int contacts() const;  // pairs in contact after the last force evaluation
   const SoftSphereCounters& counters() const { return counters_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  // The Verlet skin from the next sub-step on (a cost, not a model choice: the pairs in contact
+  // are the same; bench_coupled --skin times it from one developed state).
+  void set_skin(double skin) { neighbors_.set_skin(skin); }
   std::size_t bytes_per_particle() const;
   // Keeps only the particles in slots `kept` (ascending), with their wall and pair histories:
   // the ones that left through an open face are removed between flow steps.
