@@ -4,7 +4,7 @@
 //   stretch instead of the scene's; the contacts are the same, only the cost differs)
 //   CASE  case_a  scenes/pseudo2d_case_A.toml  developed 1.5 s, timed 0.1 s (soft spheres)
 //         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets)
-//         a1      scenes/3d_case_A1.toml       developed 0.2 s, timed 0.01 s (soft, 3-D)
+//         a1      scenes/3d_case_A1.toml       developed 0.6 s, timed 0.01 s (soft, 3-D)
 // Prints the stage shares, particle-steps per second, resident bytes per particle and the
 // state's checksum (the same bits before and after a change that keeps the algorithm); then
 // times the soft-sphere anchor bed (bench_dem's) for ~2 s and prints the ratio of the two
@@ -40,7 +40,7 @@ struct BenchCase {
 constexpr BenchCase kCases[] = {
     {"case_a", "scenes/pseudo2d_case_A.toml", 1.5, 0.1},
     {"g2", "scenes/granulator_G2.toml", 0.5, 0.02},
-    {"a1", "scenes/3d_case_A1.toml", 0.2, 0.01},
+    {"a1", "scenes/3d_case_A1.toml", 0.6, 0.01},
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
