@@ -116,8 +116,8 @@ int run_locate(const LocateArgs& a, const CommonOptions& common, const std::stri
         input.source, "",
         "expected lines of response, found located positions (use pept-process track)");
   pept::LocateOptions lo = a.loc.resolve(input.lors->adac);
-  if (a.several.tracers > 1) {
-    pept::check_several_options(a.several);
+  if (a.several.tracers != 1) {
+    pept::check_several_options(a.several);  // 0 is refused there too
     // --sample counts the lines of all tracers: by default, the one-tracer sample for each.
     if (!a.loc.sample) lo.sample_size *= a.several.tracers;
     pept::check_locate_options(lo);

@@ -49,6 +49,7 @@ expect 2 "\-\-axes: expected the lab axes" -- locate "$dir/good.txt" -o "$dir/ou
 expect 2 "\-\-fopt: expected a fraction" -- locate "$dir/good.txt" -o "$dir/out.h5" --fopt 0
 expect 2 "\-\-overlap: expected an overlap smaller" -- locate "$dir/good.txt" -o "$dir/out.h5" --overlap 250
 expect 2 "\-\-tracers: expected 2 to 6 tracers" -- locate "$dir/good.txt" -o "$dir/out.h5" --tracers 7
+expect 2 "\-\-tracers: expected 2 to 6 tracers" -- locate "$dir/good.txt" -o "$dir/out.h5" --tracers 0
 expect 2 "\-\-cluster-radius: expected a positive distance" -- locate "$dir/good.txt" -o "$dir/out.h5" --tracers 2 --cluster-radius 0
 expect 2 "parallel.txt: no tracer found" -- locate "$dir/parallel.txt" -o "$dir/out.h5" --tracers 2
 expect 2 "\-\-fov-z: expected ZMIN < ZMAX" -- track "$dir/pos.csv" -o "$dir/out.h5" --fov-z 0.3 0.1
