@@ -103,7 +103,7 @@ void split(const char* b, const char* e, std::vector<std::pair<const char*, cons
 }
 
 // The common row, read in one pass: exactly `width` finite numbers separated either all by
-// blanks or all by one ',', ';' or tab each (with blanks around). Any other line returns false
+// spaces or all by one ',', ';' or tab each (with spaces around). Any other line returns false
 // and goes through split(), whose rules are the definition and whose messages name the fault.
 bool clean_row(const char* q, const char* e, std::size_t width, double* row) {
   const auto skip_spaces = [&] {
