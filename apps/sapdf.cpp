@@ -2,6 +2,7 @@
 // CSV/TXT file or the schema, writes its power spectrum and peak metrics to
 // /measurements/spectra of a new HDF5 file, and a one-screen summary on stdout. With --regime
 // it also names the flow regime (thesis 4.3-4.5, docs/regimes.md) in .../spectra/regime.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -192,10 +193,21 @@ int run(const Options& o, const std::string& command_line) {
                        : " (" + decision->neighbours[0] + " / " + decision->neighbours[1] + ")") +
                   ": " + signal.source
             : "Power spectrum of " + signal.source;
-    apps::PlotSpec plot{title,
-                        "frequency [Hz]",
-                        "power [" + signal.unit + "^2]",
-                        {{reported.frequency, reported.power, ""}}};
+    // Without --fmax the plot stops where the regimes' spectra end: at 20 Hz, or past the
+    // peak's fifth harmonic (up to Nyquist every peak would sit at the left edge).
+    apps::Curve curve{reported.frequency, reported.power, ""};
+    std::string x_label = "frequency [Hz]";
+    if (o.fmax <= 0) {
+      const double shown = std::max(20.0, 5.5 * r.peak.frequency);
+      std::size_t n = 0;
+      while (n < curve.x.size() && curve.x[n] <= shown) ++n;
+      if (n >= 2 && n < curve.x.size()) {
+        curve.x.resize(n);
+        curve.y.resize(n);
+        x_label += " (to " + number_text(shown, 3) + " Hz; --fmax sets the range)";
+      }
+    }
+    apps::PlotSpec plot{title, x_label, "power [" + signal.unit + "^2]", {curve}};
     apps::write_plot_png(plot, o.plot);
   }
   out.commit();
