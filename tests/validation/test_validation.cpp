@@ -267,3 +267,51 @@ TEST(ValidationReport, CostTableSetsVariantsBesideTheirBaseline) {
 }
 
 }  // namespace
+
+namespace {
+
+// A case without a summary is listed with its expected wall time: from a complete run of the
+// same scene when there is one, else from its own expected_minutes_per_s and source.
+TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
+  const std::string scene = std::string(SFB_SOURCE_DIR) + "/scenes/small_spout.toml";
+  const std::string demo = std::string(SFB_SOURCE_DIR) + "/scenes/demo.toml";
+  const std::string text =
+      "format = \"sfb-validation 1\"\n"
+      "[[case]]\nname = \"ran\"\nscene = \"" +
+      scene +
+      "\"\nset = [\"run.duration=0.3 s\"]\n"
+      "[[case]]\nname = \"same-scene\"\nscene = \"" +
+      scene +
+      "\"\nset = [\"run.duration=0.6 s\"]\n"
+      "[[case]]\nname = \"benched\"\nscene = \"" +
+      demo +
+      "\"\nset = [\"run.duration=2 s\"]\n"
+      "expected_minutes_per_s = 3\nexpected_source = \"a bench\"\n"
+      "[[case]]\nname = \"unknown\"\nscene = \"" +
+      demo +
+      "\"\nset = [\"run.duration=1 s\"]\n"
+      "[[quantity]]\ncase = \"ran\"\nname = \"rms_dp\"\n";
+  const Campaign c = read_campaign(write_file("not_run.toml", text));
+  EXPECT_EQ(c.cases[1].simulated, 0.6);
+  CaseSummary ran;
+  ran.case_name = "ran";
+  ran.scene_hash = "a";
+  ran.stage_seconds = 120, ran.timed_simulated = 0.3;  // 6.667 min per simulated s
+  const std::string md = results_markdown(c, {ran}, result_rows(c, {ran}, {"a"}));
+  EXPECT_NE(md.find("| same-scene |  | 0.6 s | 0.06667 h (6.667 min per simulated s) | the mean "
+                    "of this scene's 1 complete run | no summary |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| benched |  | 2 s | 0.1 h (3 min per simulated s) | a bench | no summary |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| unknown |  | 1 s |  | no estimate | no summary |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| ran |  | 0.3 s"), std::string::npos) << md;
+  expect_refusal("no_source.toml",
+                 "format = \"sfb-validation 1\"\n[[case]]\nname = \"x\"\nscene = \"" + scene +
+                     "\"\nexpected_minutes_per_s = 3\n[[quantity]]\ncase = \"x\"\nname = "
+                     "\"rms_dp\"\n",
+                 "expected the source of expected_minutes_per_s");
+}
+
+}  // namespace

@@ -170,9 +170,14 @@ Campaign read_campaign(const std::string& path) {
       for (const Case& other : c.cases) known = known || other.name == k.baseline;
       if (!known) r.fail("baseline", "expected the name of a [[case]] above");
     }
+    k.expected_minutes_per_s = r.number("expected_minutes_per_s", 0.0, Range::non_negative());
+    k.expected_source = r.string("expected_source", "");
+    if (k.expected_minutes_per_s > 0 && k.expected_source.empty())
+      r.fail("expected_source", "expected the source of expected_minutes_per_s (a bench)");
     try {
       const dpm::Scene scene = dpm::load_scene(k.scene, k.set);
       if (!(k.skip < scene.duration)) r.fail("skip", "expected a skip shorter than the run");
+      k.simulated = scene.duration;
     } catch (const InputError& e) {
       throw InputError(path, r.place_of("scene"), "case " + k.name + ": " + e.what());
     }

@@ -109,6 +109,54 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
   return out;
 }
 
+// The cases without a complete summary, each with its expected wall time: from the complete
+// runs of the same scene (their mean wall minutes per simulated second), else from the case's
+// expected_minutes_per_s (a bench's figure), else none.
+std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSummary>& summaries) {
+  std::string rows;
+  double total_hours = 0;
+  for (const Case& c : campaign.cases) {
+    const CaseSummary* s = summary_of(summaries, c.name);
+    if (s != nullptr && s->status == "complete") continue;
+    double sum = 0;
+    int runs = 0;
+    for (const Case& other : campaign.cases) {
+      const CaseSummary* o = summary_of(summaries, other.name);
+      if (other.scene != c.scene || o == nullptr || o->status != "complete") continue;
+      const double rate = o->minutes_per_simulated_second();
+      if (std::isnan(rate)) continue;
+      sum += rate;
+      ++runs;
+    }
+    double rate = NAN;
+    std::string basis = "no estimate";
+    if (runs > 0) {
+      rate = sum / runs;
+      basis = "the mean of this scene's " + std::to_string(runs) + " complete run" +
+              (runs > 1 ? "s" : "");
+    } else if (c.expected_minutes_per_s > 0) {
+      rate = c.expected_minutes_per_s;
+      basis = c.expected_source;
+    }
+    const std::string state = s == nullptr ? "no summary" : s->status;
+    std::string wall;
+    if (!std::isnan(rate)) {
+      const double hours = rate * c.simulated / 60;
+      total_hours += hours;
+      wall = num(hours) + " h (" + num(rate) + " min per simulated s)";
+    }
+    rows += "| " + cell(c.name) + " | " + cell(c.description) + " | " + num(c.simulated) + " s | " +
+            wall + " | " + cell(basis) + " | " + state + " |\n";
+  }
+  if (rows.empty()) return "";
+  return "\nNot run yet, with the wall time each is expected to take on this machine (2 threads; "
+         "in all " +
+         num(total_hours) +
+         " h for those with an estimate):\n\n| case | what | simulated | expected wall time | "
+         "basis | state |\n|---|---|---|---|---|---|\n" +
+         rows;
+}
+
 std::string results_markdown(const Campaign& campaign, const std::vector<CaseSummary>& summaries,
                              const std::vector<ResultRow>& rows) {
   int pass = 0, miss = 0, not_run = 0;
@@ -142,6 +190,7 @@ std::string results_markdown(const Campaign& campaign, const std::vector<CaseSum
     commands += "- " + c.name + ": `" + s->command + "`\n";
   }
   if (!commands.empty()) out += "\nThe commands as run:\n\n" + commands;
+  out += not_run_markdown(campaign, summaries);
   return out;
 }
 

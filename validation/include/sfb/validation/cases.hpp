@@ -60,6 +60,11 @@ struct Case {
   int threads = 2;
   std::string description, source;
   std::string baseline;  // the case this one varies in one choice (the accuracy-vs-cost table)
+  double simulated = 0;  // s, the scene's duration with the --set values
+  // Wall minutes per simulated second expected before the case has run (0: none), and where the
+  // figure comes from (a bench).
+  double expected_minutes_per_s = 0;
+  std::string expected_source;
   std::string place;
 };
 
