@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "merged_lors.hpp"
 #include "pept_test_paths.hpp"
 #include "sfb/core/error.hpp"
 #include "sfb/pept/birmingham.hpp"
@@ -27,23 +28,6 @@ namespace {
 
 constexpr double kRate = 15000;  // LoRs/s per tracer
 constexpr double kDuration = 2.0;
-
-LorSet merged(const std::vector<LorSet>& sets) {
-  LorSet m;
-  std::vector<std::size_t> at(sets.size(), 0);
-  for (;;) {
-    std::size_t from = sets.size();
-    for (std::size_t k = 0; k < sets.size(); ++k)
-      if (at[k] < sets[k].size() &&
-          (from == sets.size() || sets[k].time[at[k]] < sets[from].time[at[from]]))
-        from = k;
-    if (from == sets.size()) return m;
-    const std::size_t i = at[from]++;
-    m.time.push_back(sets[from].time[i]);
-    m.start.push_back(sets[from].start[i]);
-    m.end.push_back(sets[from].end[i]);
-  }
-}
 
 LorSet lors_of(const TracerPath& path, std::uint64_t seed) {
   SynthLorOptions o;
@@ -65,7 +49,7 @@ double rms_error(const std::vector<Location>& track, const TracerPath& truth) {
 void expect_tracked(const std::vector<TracerPath>& paths) {
   std::vector<LorSet> sets;
   for (std::size_t k = 0; k < paths.size(); ++k) sets.push_back(lors_of(paths[k], 11 + k));
-  const LorSet all = merged(sets);
+  const LorSet all = test::merged(sets);
   const LocateOptions alone{250, 0, 0.3};
   LocateOptions together = alone;
   together.sample_size = 250 * paths.size();
@@ -118,8 +102,8 @@ TEST(SeveralTracers, ThreeTracers60mmApart) {
 
 TEST(SeveralTracers, SameBitsOnOneAndTwoThreads) {
   const Vec3 c = test::view_centre();
-  const LorSet all = merged({lors_of(test::static_path({c[0] - 0.05, c[1], c[2]}, 0.5), 1),
-                             lors_of(test::static_path({c[0] + 0.05, c[1], c[2]}, 0.5), 2)});
+  const LorSet all = test::merged({lors_of(test::static_path({c[0] - 0.05, c[1], c[2]}, 0.5), 1),
+                                   lors_of(test::static_path({c[0] + 0.05, c[1], c[2]}, 0.5), 2)});
   const LocateOptions o{500, 100, 0.3};
   const SeveralTracerOptions s;
   set_thread_count(1);
@@ -157,7 +141,7 @@ TEST(SeveralTracers, LocateToolWritesOneGroupPerTracer) {
   const std::vector<TracerPath> paths = {
       test::circle_path({c[0] - 0.095, c[1], c[2]}, 0.02, 5.0, 1.0, 200),
       test::circle_path({c[0] + 0.095, c[1], c[2]}, 0.02, -4.0, 1.0, 200)};
-  const LorSet all = merged({lors_of(paths[0], 21), lors_of(paths[1], 22)});
+  const LorSet all = test::merged({lors_of(paths[0], 21), lors_of(paths[1], 22)});
   {
     std::ofstream csv(dir / "two.csv");
     csv.precision(17);

@@ -3,6 +3,7 @@
 // is not. (The real one-tracer recording: RealRecording.*.)
 #include <gtest/gtest.h>
 
+#include "merged_lors.hpp"
 #include "pept_test_paths.hpp"
 #include "sfb/pept/birmingham.hpp"
 #include "sfb/pept/synthetic.hpp"
@@ -11,21 +12,6 @@
 using namespace sfb::pept;
 
 namespace {
-
-// The lines of two synthetic recordings, merged in time order.
-LorSet merged(const LorSet& a, const LorSet& b) {
-  LorSet m;
-  std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    const bool from_a = j == b.size() || (i < a.size() && a.time[i] <= b.time[j]);
-    const LorSet& s = from_a ? a : b;
-    const std::size_t k = from_a ? i++ : j++;
-    m.time.push_back(s.time[k]);
-    m.start.push_back(s.start[k]);
-    m.end.push_back(s.end[k]);
-  }
-  return m;
-}
 
 std::vector<Vec3> located(const LorSet& lors, double f_opt, LocateRule rule) {
   LocateOptions o{250, 0, f_opt};
@@ -49,7 +35,7 @@ TEST(Tracers, TwoTracersAreFlaggedWithTheirDistance) {
   // Two tracers circling slowly (r 20 mm, 0.1 m/s), centres 190 mm apart along x.
   const TracerPath a = test::circle_path({c[0] - 0.095, c[1], c[2]}, 0.02, 5.0, 3.0, 200);
   const TracerPath b = test::circle_path({c[0] + 0.095, c[1], c[2]}, 0.02, -4.0, 3.0, 200);
-  const LorSet lors = merged(tracer(a, 3, 15000).lors, tracer(b, 4, 15000).lors);
+  const LorSet lors = test::merged({tracer(a, 3, 15000).lors, tracer(b, 4, 15000).lors});
   for (const LocateRule rule : {LocateRule::kSfb, LocateRule::kPept})
     for (const double f : {0.05, 0.3}) {
       const JumpStatistics j = jump_statistics(located(lors, f, rule));
