@@ -117,6 +117,7 @@ RunOutput::RunOutput(const Simulation& sim, const std::string& command_line, boo
   const Scene& s = sim.scene();
   write_choices(out_.group("parameters"), s);
   average_after_ = s.output.average_after;
+  particles_after_ = s.output.particles_after;
   if (s.output.species_fields && s.species.size() == 2)  // the smaller mean diameter is "small"
     small_species_ = s.species[0].diameter <= s.species[1].diameter ? 0 : 1;
   particle_every_ = steps_between(s.output.particle_rate, s.flow_dt);
@@ -230,7 +231,8 @@ void RunOutput::write_fields(std::int64_t step, double time, const FieldFrame& f
 void RunOutput::record(Simulation& sim) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step = sim.steps();
-  if (particle_every_ > 0 && step % particle_every_ == 0) {
+  if (particle_every_ > 0 && step % particle_every_ == 0 &&
+      sim.time() >= particles_after_ - 1e-12) {
     write_particles(step, sim.time(), sim);
     const double e = sim.kinetic_energy();
     const std::int64_t c = sim.contacts();

@@ -194,6 +194,7 @@ void read_output(const Reader& top, Scene& s) {
   o.pressure_rate = r.quantity("pressure", D::kFrequency, o.pressure_rate, Range::non_negative());
   o.field_rate = r.quantity("fields", D::kFrequency, o.field_rate, Range::non_negative());
   o.average_after = r.quantity("average_after", D::kTime, 0.0, Range::non_negative());
+  o.particles_after = r.quantity("particles_after", D::kTime, 0.0, Range::non_negative());
   o.checkpoint_every = r.quantity("checkpoint_every", D::kTime, 0.0, Range::non_negative());
   o.species_fields = r.boolean("species_fields", false);
 }

@@ -144,6 +144,16 @@ check "a restart with the --set completes" "h5dump -d /parameters/status setcut.
 check "an unknown --set key exits 2 naming the --set ($?)" \
   "grep -q 'small.toml: --set species.beads.cout=3: unknown key' err.txt && [ ! -e bad.h5 ]"
 
+# [output] particles_after: the frames from that time on only, the same bits as the full run's.
+OMP_NUM_THREADS=1 "$bin/dpm-run" -q small.toml -o after.h5 --set "output.particles_after=0.4 s"
+first=$(h5dump -d /particles/all/position/time after.h5 | grep -o '(0): [0-9.e-]*' | cut -d' ' -f2)
+check "particles_after keeps frames from 0.4 s (first at $first)" \
+  "awk -v t=$first 'BEGIN { exit !(t >= 0.4 - 1e-9 && t < 0.4 + 0.002 + 1e-9) }'"
+check "particles_after: the last frame as in the full run" \
+  "h5dump -y -o a.txt -d /particles/all/position/value -s 250,0,0 -c 1,300,3 full.h5 >/dev/null &&
+   h5dump -y -o b.txt -d /particles/all/position/value -s 50,0,0 -c 1,300,3 after.h5 >/dev/null &&
+   [ -s a.txt ] && cmp -s a.txt b.txt"
+
 # Bad input: exit 2, nothing written.
 sed 's/count = 300/count = 300\nshape = "cube"/' small.toml >bad.toml
 "$bin/dpm-run" -q bad.toml -o bad.h5 2>err.txt

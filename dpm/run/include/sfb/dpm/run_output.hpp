@@ -40,7 +40,7 @@ class RunOutput {
   void write_averages();
 
   schema::OutputFile out_;
-  double average_after_ = 0;
+  double average_after_ = 0, particles_after_ = 0;
   std::unique_ptr<schema::ParticleWriter> particles_;
   std::unique_ptr<schema::TimeSeries> energy_, contacts_;
   std::unique_ptr<PressureProbeWriter> pressure_;

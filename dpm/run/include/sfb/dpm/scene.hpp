@@ -71,6 +71,7 @@ struct OutputSpec {
   std::string file;  // HDF5 result; default: scene name + .h5
   double particle_rate = 250, pressure_rate = 1000, field_rate = 50;  // Hz
   double average_after = 0;                                           // s
+  double particles_after = 0;   // s, the first particle frame (frames before it are not kept)
   double checkpoint_every = 0;  // s, 0 = only on SIGINT/SIGTERM
   bool species_fields = false;  // per-species solids fraction and flux (thesis 6.2-6.5)
 };
