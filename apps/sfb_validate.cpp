@@ -43,7 +43,7 @@ std::string current_hash(const Case& c) {
 }
 
 struct Options {
-  std::string cases, name, run, spectrum, output, json, summaries, csv, doc, cost_doc;
+  std::string cases, name, run, spectrum, measurements, output, json, summaries, csv, doc, cost_doc;
   int threads = 2;
 };
 
@@ -64,7 +64,7 @@ int run_case(const Options& o, const apps::CommonOptions& common) {
   const Campaign c = read_campaign(o.cases);
   const Case& k = c.find(o.name);
   schema::check_can_write(o.output, common.force);
-  const CaseSummary s = measure_case(c, k, o.run, o.spectrum, o.threads);
+  const CaseSummary s = measure_case(c, k, o.run, o.spectrum, o.threads, o.measurements);
   write_text(o.output, to_text(s), common.force);
   if (!common.quiet) {
     std::printf("sfb-validate: %s %s -> %s\n", k.name.c_str(), s.status.c_str(), o.output.c_str());
@@ -138,6 +138,8 @@ int main(int argc, char** argv) {
   one->add_option("--run", o.run, "dpm-run's result file")->required();
   one->add_option("--spectrum", o.spectrum, "sapdf --regime's output (for a regime label)");
   one->add_option("--threads", o.threads, "Threads the run used")->check(CLI::PositiveNumber);
+  one->add_option("--measurements", o.measurements,
+                  "Folder of the measurement chain's files (validation/scripts/measure_case.sh)");
   one->add_option("-o,--output", o.output, "Summary file to write")->required();
 
   CLI::App* report = app.add_subcommand("report", "Render the summaries as the results");

@@ -6,7 +6,8 @@ add_library(sfb_validation
   src/case_summary.cpp
   src/measures.cpp
   src/report.cpp
+  src/technique_errors.cpp
 )
 add_library(sfb::validation ALIAS sfb_validation)
 target_include_directories(sfb_validation PUBLIC include)
-target_link_libraries(sfb_validation PUBLIC sfb::sweep sfb::spectra sfb::dpm_run sfb::schema sfb::core)
+target_link_libraries(sfb_validation PUBLIC sfb::imaging sfb::pept sfb::sweep sfb::spectra sfb::dpm_run sfb::schema sfb::core)

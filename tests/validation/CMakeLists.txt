@@ -8,3 +8,16 @@ add_test(NAME validation.reproducible_short_cases
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation.reproducible_short_cases PROPERTIES LABELS validate
                      SKIP_RETURN_CODE 77 TIMEOUT 1800)
+
+# The like-for-like loop: a case with measurements, end to end on the small spout bed.
+add_test(NAME validation.measurement_loop
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/measurement_loop.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation.measurement_loop PROPERTIES LABELS regression
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The granulation quantities equal granulate's on the small granulator.
+add_test(NAME validation.granulation_quantities
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/granulation_quantities.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation.granulation_quantities PROPERTIES LABELS regression TIMEOUT 300)

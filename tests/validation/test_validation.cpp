@@ -11,6 +11,7 @@
 #include "sfb/validation/cases.hpp"
 #include "sfb/validation/measures.hpp"
 #include "sfb/validation/report.hpp"
+#include "sfb/validation/technique_errors.hpp"
 
 namespace {
 
@@ -120,6 +121,38 @@ TEST(ValidationCases, ReadsCasesAndQuantities) {
   EXPECT_EQ(c.quantities[0].unit, "Hz");
   EXPECT_FALSE(c.quantities[1].compared());
   EXPECT_NE(campaign_json(c).find("\"name\": \"small\""), std::string::npos);
+}
+
+// A case with measurements carries its scene's bed to the workflow: the chain's settings.
+TEST(ValidationCases, MeasurementsCarryTheBed) {
+  std::string text = case_text("name = \"piv_v_z_rms\"\n");
+  text.insert(text.find("skip = "), "measurements = true\n");
+  const Campaign c = read_campaign(write_file("measured.toml", text));
+  ASSERT_TRUE(c.cases[0].measurements);
+  EXPECT_EQ(c.quantities[0].unit, "m/s");
+  EXPECT_NE(campaign_json(c).find("\"measurements\": \"600 0.00249 2526 0.05 0.01 0.15 10 1 30\""),
+            std::string::npos)
+      << campaign_json(c);
+  EXPECT_NE(read_campaign(write_file("plain.toml", case_text("name = \"rms_dp\"\n")))
+                .cases[0]
+                .measurements,
+            true);
+}
+
+// The chain's files: the tracers in the order of their names, whatever the folder's order.
+TEST(ValidationTechniques, FindsTheChainsFiles) {
+  const fs::path dir = fs::temp_directory_path() / "sfb_validation_chain";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"pept_9_track.h5", "pept_12_track.h5", "pept_12_synth.h5", "pept_x.h5"})
+    std::ofstream(dir / f) << "";
+  const TechniqueFiles files = technique_files(dir.string());
+  EXPECT_EQ(files.piv, (dir / "piv.h5").string());
+  ASSERT_EQ(files.tracers.size(), 2u);
+  EXPECT_EQ(files.tracers[0].track, (dir / "pept_12_track.h5").string());
+  EXPECT_EQ(files.tracers[0].synthetic, (dir / "pept_12_synth.h5").string());
+  EXPECT_EQ(files.tracers[1].synthetic, (dir / "pept_9_synth.h5").string());
+  fs::remove_all(dir);
 }
 
 void expect_refusal(const std::string& name, const std::string& text, const std::string& part) {

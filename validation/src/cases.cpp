@@ -102,6 +102,45 @@ const NamedChoice<Measure>& measures() {
            "fraction of bead positions within 0.05 m of the lid"},
           {"mean_diameter_end", Measure::kMeanDiameterEnd,
            "mean particle diameter in the run's last frame (Table 7.5)"},
+          {"sigma_diameter_end", Measure::kSigmaDiameterEnd,
+           "standard deviation of the particle diameters in the run's last frame (Table 7.5)"},
+          {"no_growth_fraction", Measure::kNoGrowthFraction,
+           "share of the particles that did not grow between the first and the last frame "
+           "(section 7.4.1)"},
+          {"growth_share_first_3cm", Measure::kDepositionBelow3cm,
+           "share of the absorbed droplet mass absorbed within 0.03 m above the spout mouth "
+           "(Fig. 7.5)"},
+          {"detection_eps_2d_rms", Measure::kDetectionEps2d,
+           "particle-detect's eps_s,2D against the camera truth's near-wall area fraction, RMS "
+           "over areas and frames (eqs. 2.11-2.12)"},
+          {"detection_eps_3d_bias", Measure::kDetectionEps3dBias,
+           "particle-detect's eps_s,3D against the truth's solids volume fraction over the "
+           "depth, mean error (eq. 2.14)"},
+          {"detection_eps_3d_rms", Measure::kDetectionEps3d, "the same, RMS"},
+          {"piv_v_x_rms", Measure::kPivVxRms,
+           "piv's accepted vectors against the near-wall particles' mean velocity, RMS of v_x"},
+          {"piv_v_z_bias", Measure::kPivVzBias, "the same, mean error of v_z"},
+          {"piv_v_z_rms", Measure::kPivVzRms, "the same, RMS of v_z"},
+          {"eps_s_vs_field_bias", Measure::kSolidsVsFieldBias,
+           "detection's time-mean eps_s,3D per gas cell against the run's 1 - porosity, mean "
+           "error over the bed's cells"},
+          {"eps_s_vs_field_rms", Measure::kSolidsVsFieldRms, "the same, RMS"},
+          {"flux_vs_field_bias", Measure::kFluxVsFieldBias,
+           "piv --flux's time-mean vertical particle flux (5.2) per gas cell against the run's "
+           "solids flux, mean error over the bed's cells"},
+          {"flux_vs_field_rms", Measure::kFluxVsFieldRms, "the same, RMS"},
+          {"wall_eps_s_vs_field_rms", Measure::kWallSolidsVsField,
+           "the camera truth's time-mean volume fraction per gas cell against the run's "
+           "1 - porosity, RMS: the wall view a perfect detection would report"},
+          {"wall_flux_vs_field_rms", Measure::kWallFluxVsField,
+           "the truth's eps_s,3D rho_s v_z of the near-wall beads against the run's solids flux, "
+           "RMS: the wall view a perfect PIV would report"},
+          {"pept_map_v_z_rms", Measure::kPeptMap,
+           "synthetic PEPT tracers' v_z maps (eq. 6.1) against their true paths' maps, RMS "
+           "over cells"},
+          {"pept_window_v_z_rms", Measure::kPeptAveraging,
+           "the same for the true velocities averaged over the track's window: the averaging's "
+           "part"},
       }};
   return m;
 }
@@ -124,7 +163,28 @@ const char* measure_unit(Measure m) {
     case Measure::kNearLidFraction:
       return "1";
     case Measure::kMeanDiameterEnd:
+    case Measure::kSigmaDiameterEnd:
       return "mm";
+    case Measure::kNoGrowthFraction:
+    case Measure::kDepositionBelow3cm:
+      return "1";
+    case Measure::kDetectionEps2d:
+    case Measure::kDetectionEps3dBias:
+    case Measure::kDetectionEps3d:
+    case Measure::kSolidsVsFieldBias:
+    case Measure::kSolidsVsFieldRms:
+    case Measure::kWallSolidsVsField:
+      return "1";
+    case Measure::kPivVxRms:
+    case Measure::kPivVzBias:
+    case Measure::kPivVzRms:
+    case Measure::kPeptMap:
+    case Measure::kPeptAveraging:
+      return "m/s";
+    case Measure::kFluxVsFieldBias:
+    case Measure::kFluxVsFieldRms:
+    case Measure::kWallFluxVsField:
+      return "kg/m2 s";
   }
   return "";
 }
@@ -172,12 +232,24 @@ Campaign read_campaign(const std::string& path) {
     }
     k.expected_minutes_per_s = r.number("expected_minutes_per_s", 0.0, Range::non_negative());
     k.expected_source = r.string("expected_source", "");
+    k.measurements = r.boolean("measurements", false);
     if (k.expected_minutes_per_s > 0 && k.expected_source.empty())
       r.fail("expected_source", "expected the source of expected_minutes_per_s (a bench)");
     try {
       const dpm::Scene scene = dpm::load_scene(k.scene, k.set);
       if (!(k.skip < scene.duration)) r.fail("skip", "expected a skip shorter than the run");
       k.simulated = scene.duration;
+      if (k.measurements) {
+        if (scene.species.size() != 1 || scene.species[0].diameter_sigma > 0)
+          r.fail("measurements",
+                 "expected a scene of one species of one size (the techniques' "
+                 "calibration)");
+        k.bed.particles = scene.species[0].count;
+        k.bed.diameter = scene.species[0].diameter;
+        k.bed.density = scene.species[0].density;
+        const double size[3] = {scene.size.x, scene.size.y, scene.size.z};
+        for (int a = 0; a < 3; ++a) k.bed.size[a] = size[a], k.bed.cells[a] = scene.cells[a];
+      }
     } catch (const InputError& e) {
       throw InputError(path, r.place_of("scene"), "case " + k.name + ": " + e.what());
     }
@@ -205,6 +277,19 @@ Campaign read_campaign(const std::string& path) {
   return c;
 }
 
+namespace {
+
+// The bed as the measurement chain's words: particles diameter density width depth height nx ny nz.
+std::string bed_json(const Case::Bed& b) {
+  std::string t = std::to_string(b.particles);
+  for (double v : {b.diameter, b.density, b.size[0], b.size[1], b.size[2]})
+    t.append(" ").append(number_text(v, 12));
+  for (int n : b.cells) t.append(" ").append(std::to_string(n));
+  return sweep::quoted(t);
+}
+
+}  // namespace
+
 std::string campaign_json(const Campaign& c) {
   std::string out = "{\n  \"file\": " + quoted(c.file) + ",\n  \"cases\": [";
   for (std::size_t i = 0; i < c.cases.size(); ++i) {
@@ -213,7 +298,7 @@ std::string campaign_json(const Campaign& c) {
            ", \"scene\": " + quoted(k.scene) + ", \"set\": " + quoted_list(k.set) +
            ", \"skip\": " + number_text(k.skip, 17) + ", \"u_mf\": " + number_text(k.u_mf, 17) +
            ", \"sapdf\": " + quoted_list(k.sapdf) + ", \"threads\": " + std::to_string(k.threads) +
-           "}";
+           ", \"measurements\": " + (k.measurements ? bed_json(k.bed) : "null") + "}";
   }
   return out + "\n  ]\n}\n";
 }

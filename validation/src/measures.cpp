@@ -16,6 +16,7 @@
 #include "sfb/spectra/peaks.hpp"
 #include "sfb/spectra/power_spectrum.hpp"
 #include "sfb/sweep/point_summary.hpp"
+#include "sfb/validation/technique_errors.hpp"
 
 namespace sfb::validation {
 namespace {
@@ -184,12 +185,21 @@ ValueAndError near_lid(const schema::Group& root, const std::string& path, doubl
   return {std::accumulate(near.begin(), near.end(), 0.0) / total, standard_error(f)};
 }
 
-ValueAndError mean_diameter_end(const schema::Group& root, const std::string& path) {
+// The particles' radius frames; InputError with fewer than `frames`.
+schema::SeriesView radius_frames(const schema::Group& root, const std::string& path,
+                                 std::size_t frames) {
   if (!root.has_group("particles/all/radius"))
     throw InputError(path, "/particles/all/radius",
                      "expected particle frames (a scene with [output] particles)");
-  const schema::SeriesView r = schema::open_series(root.group("particles/all/radius"));
-  if (r.frames() == 0) throw InputError(path, "/particles/all/radius", "expected a frame");
+  schema::SeriesView r = schema::open_series(root.group("particles/all/radius"));
+  if (r.frames() < frames)
+    throw InputError(path, "/particles/all/radius",
+                     "expected at least " + std::to_string(frames) + " frame(s)");
+  return r;
+}
+
+ValueAndError mean_diameter_end(const schema::Group& root, const std::string& path) {
+  const schema::SeriesView r = radius_frames(root, path, 1);
   const std::vector<double> last = r.read_frame<double>(r.frames() - 1);
   std::vector<double> d;  // radius 0: a particle that left through an open face
   for (double r : last)
@@ -197,6 +207,72 @@ ValueAndError mean_diameter_end(const schema::Group& root, const std::string& pa
   if (d.empty()) throw InputError(path, "/particles/all/radius", "no particle in the last frame");
   double sd = std::sqrt(spectra::variance(d));
   return {mean_of(d), sd / std::sqrt(static_cast<double>(d.size()))};
+}
+
+// The diameters' sample standard deviation (N - 1) in the last frame, mm; uncertainty
+// sigma / sqrt(2 (N - 1)) (a normal sample's).
+ValueAndError sigma_diameter_end(const schema::Group& root, const std::string& path) {
+  const schema::SeriesView r = radius_frames(root, path, 1);
+  std::vector<double> d;
+  for (double v : r.read_frame<double>(r.frames() - 1))
+    if (v > 0) d.push_back(2e3 * v);
+  if (d.size() < 2) throw InputError(path, "/particles/all/radius", "expected two particles");
+  const double m = mean_of(d);
+  double s = 0;
+  for (double x : d) s += (x - m) * (x - m);
+  const double sd = std::sqrt(s / (d.size() - 1));
+  return {sd, sd / std::sqrt(2.0 * (d.size() - 1))};
+}
+
+// The share of particles whose radius in the last frame is that of the first (column i is one
+// particle in every frame); binomial uncertainty sqrt(p (1 - p) / N).
+ValueAndError no_growth_fraction(const schema::Group& root, const std::string& path) {
+  const schema::SeriesView r = radius_frames(root, path, 2);
+  const std::vector<double> first = r.read_frame<double>(0);
+  const std::vector<double> last = r.read_frame<double>(r.frames() - 1);
+  double n = 0, same = 0;
+  for (std::size_t i = 0; i < first.size() && i < last.size(); ++i) {
+    if (!(first[i] > 0 && last[i] > 0)) continue;  // left through an open face
+    ++n;
+    if (!(last[i] > first[i])) ++same;
+  }
+  if (n == 0) throw InputError(path, "/particles/all/radius", "no particle stayed in the bed");
+  const double p = same / n;
+  return {p, std::sqrt(p * (1 - p) / n)};
+}
+
+// The share of the deposited droplet mass absorbed less than `height` above the distributor
+// (the spout mouth), from the run's exact deposition map; the standard error over the mass
+// deposited in each of kSegments equal parts of the record.
+ValueAndError deposition_below(const schema::Group& root, const std::string& path, double height) {
+  if (!root.has_group("observables/droplets/deposited_mass"))
+    throw InputError(path, "/observables/droplets/deposited_mass",
+                     "expected droplet observables (a scene with droplets and particle frames)");
+  const schema::Group g = root.group("observables/droplets");
+  const schema::SeriesView m = schema::open_series(g.group("deposited_mass"));
+  const std::vector<std::int64_t> shape = g.group("grid").dataset("shape").read<std::int64_t>();
+  const std::vector<double> h = g.group("grid").dataset("spacing").read<double>();
+  const std::vector<double> o = g.group("grid").dataset("origin").read<double>();
+  const std::size_t layer = static_cast<std::size_t>(shape.at(0) * shape.at(1));
+  auto share = [&](std::size_t from, std::size_t to) {  // frames: the mass deposited between
+    const std::vector<double> a = m.read_frame<double>(from), b = m.read_frame<double>(to);
+    double below = 0, all = 0;
+    for (std::size_t c = 0; c < b.size(); ++c) {
+      const double dm = b[c] - (from == to ? 0 : a[c]);
+      const double z_top = o.at(2) + (static_cast<double>(c / layer) + 1) * h.at(2);
+      all += dm;
+      if (z_top <= height + 1e-12) below += dm;
+    }
+    return all > 0 ? below / all : NAN;
+  };
+  const std::size_t n = m.frames();
+  if (n < kSegments + 1)
+    throw InputError(path, "/observables/droplets/deposited_mass",
+                     "expected at least " + std::to_string(kSegments + 1) + " frames");
+  std::vector<double> parts;
+  for (int k = 0; k < kSegments; ++k)
+    parts.push_back(share(k * (n - 1) / kSegments, (k + 1) * (n - 1) / kSegments));
+  return {share(n - 1, n - 1), standard_error(parts)};
 }
 
 // The ramp all inflow sections share (u_mf needs one uniform superficial velocity).
@@ -349,7 +425,8 @@ double fraction_between(std::span<const double> edges, std::span<const double> c
 }
 
 CaseSummary measure_case(const Campaign& campaign, const Case& c, const std::string& run,
-                         const std::string& spectrum, int threads) {
+                         const std::string& spectrum, int threads,
+                         const std::string& measurements) {
   CaseSummary s;
   s.case_name = c.name;
   s.skip = c.skip;
@@ -434,6 +511,37 @@ CaseSummary measure_case(const Campaign& campaign, const Case& c, const std::str
           break;
         case Measure::kMeanDiameterEnd:
           v = mean_diameter_end(root, run);
+          break;
+        case Measure::kSigmaDiameterEnd:
+          v = sigma_diameter_end(root, run);
+          break;
+        case Measure::kNoGrowthFraction:
+          v = no_growth_fraction(root, run);
+          break;
+        case Measure::kDepositionBelow3cm:
+          v = deposition_below(root, run, 0.03);
+          m.note =
+              "the exact deposition map's cells whose top is at most 0.03 m above the distributor";
+          break;
+        case Measure::kDetectionEps2d:
+        case Measure::kDetectionEps3dBias:
+        case Measure::kDetectionEps3d:
+        case Measure::kPivVxRms:
+        case Measure::kPivVzBias:
+        case Measure::kPivVzRms:
+        case Measure::kSolidsVsFieldBias:
+        case Measure::kSolidsVsFieldRms:
+        case Measure::kFluxVsFieldBias:
+        case Measure::kFluxVsFieldRms:
+        case Measure::kWallSolidsVsField:
+        case Measure::kWallFluxVsField:
+        case Measure::kPeptMap:
+        case Measure::kPeptAveraging:
+          if (measurements.empty())
+            throw InputError(
+                "no measurement chain for this case (sfb-validate case --measurements)");
+          v = technique_error(q.measure, technique_files(measurements), root, run,
+                              scene.species.at(0).density);
           break;
       }
       m.value = v.value;

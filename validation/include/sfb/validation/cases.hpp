@@ -26,6 +26,24 @@ enum class Measure {
   kReynoldsNoPorosity,   // re_p_no_eps_200_10000: the same without eq. 3.9's factor eps_f
   kNearLidFraction,      // near_lid_fraction: bead positions within 0.05 m of the lid
   kMeanDiameterEnd,      // mean_diameter_end: the particles' mean diameter in the last frame
+  kSigmaDiameterEnd,     // sigma_diameter_end: their standard deviation
+  kNoGrowthFraction,     // no_growth_fraction: particles that did not grow over the run
+  kDepositionBelow3cm,   // growth_share_first_3cm: droplet mass absorbed below 0.03 m
+  // The measurement techniques on the simulated flow (technique_errors.hpp):
+  kDetectionEps2d,      // detection_eps_2d_rms: eps_s,2D against the near-wall fraction
+  kDetectionEps3dBias,  // detection_eps_3d_bias: eps_s,3D against the volume fraction
+  kDetectionEps3d,      // detection_eps_3d_rms
+  kPivVxRms,            // piv_v_x_rms: PIV vectors against the near-wall particles
+  kPivVzBias,           // piv_v_z_bias
+  kPivVzRms,            // piv_v_z_rms
+  kSolidsVsFieldBias,   // eps_s_vs_field_bias: detection's mean eps_s,3D against the run's field
+  kSolidsVsFieldRms,    // eps_s_vs_field_rms
+  kFluxVsFieldBias,     // flux_vs_field_bias: PIV's mean particle flux against the run's field
+  kFluxVsFieldRms,      // flux_vs_field_rms
+  kWallSolidsVsField,   // wall_eps_s_vs_field_rms: the camera truth's volume fraction, the same
+  kWallFluxVsField,     // wall_flux_vs_field_rms: the near-wall beads' flux, the same
+  kPeptMap,             // pept_map_v_z_rms: PEPT velocity maps against the tracers' truth
+  kPeptAveraging,       // pept_window_v_z_rms: the part of it the averaging window makes
 };
 
 struct Tolerance {
@@ -65,6 +83,15 @@ struct Case {
   // figure comes from (a bench).
   double expected_minutes_per_s = 0;
   std::string expected_source;
+  // The lab's techniques run on the stretch after the skip (validation/scripts/measure_case.sh),
+  // with the scene's bed for their settings: one species, the box and the gas grid.
+  bool measurements = false;
+  struct Bed {
+    std::int64_t particles = 0;
+    double diameter = 0, density = 0;  // m, kg m-3
+    double size[3] = {0, 0, 0};        // m
+    int cells[3] = {0, 0, 0};
+  } bed;
   std::string place;
 };
 

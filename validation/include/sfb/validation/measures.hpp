@@ -45,8 +45,10 @@ double fraction_between(std::span<const double> edges, std::span<const double> c
                         double high);
 
 // Everything the case's quantities ask for, from the run (and sapdf --regime's output for a
-// label). A run that did not complete gives a failed summary with its status.
+// label; the measurement chain's files in `measurements` for the techniques' quantities). A run
+// that did not complete gives a failed summary with its status.
 CaseSummary measure_case(const Campaign& campaign, const Case& c, const std::string& run,
-                         const std::string& spectrum, int threads);
+                         const std::string& spectrum, int threads,
+                         const std::string& measurements = "");
 
 }  // namespace sfb::validation
