@@ -161,6 +161,14 @@ int run(const Options& o, const std::string& command_line) {
                 rec.calibration->thresholds.size(), rec.calibration->target_eps_3d,
                 rec.calibration->fit.fitted ? "fitted" : "not fitted (one frame or constant I)",
                 rec.calibration->fit.r2);
+  if (rec.calibration && rec.calibration->uncapped_ratio > kUncappedRatioWarning)
+    std::fprintf(stderr,
+                 "particle-detect: warning: the cap eps_max = %.4g met the calibration target, "
+                 "not the threshold: uncapped, the calibration frames hold %.2f times the bed's "
+                 "eps_3D (2.9), so I_T = %.4g may sit at the background's grey. Calibrate "
+                 "without --packed-height/--eps-max, or on frames whose packed areas do not all "
+                 "reach the cap\n",
+                 rec.calibration->eps_max, rec.calibration->uncapped_ratio, rec.settings.threshold);
   std::printf("  eps_3D     time mean over all areas %.4f\n", overall);
   if (spout.channel_height > 0)
     std::printf("  spout      channel to %.0f %% of the bed height (surface at %.4g m)%s\n",

@@ -87,6 +87,7 @@ void write_detection(const schema::Group& measurements, const DetectionRecord& r
     write_scalar(cg, "c_t", c.fit.c_t, "1");
     write_scalar(cg, "r2", c.fit.r2, "1");
     write_scalar<std::int64_t>(cg, "c_t_fitted", c.fit.fitted ? 1 : 0, "1");
+    write_scalar(cg, "uncapped_ratio", c.uncapped_ratio, "1");
     if (r.bed) {
       write_scalar(cg, "particles", r.bed->particles, "1");
       write_scalar(cg, "particle_volume", r.bed->particle_volume, "m3");

@@ -25,6 +25,7 @@ Calibration calibrate(const FrameSource& images, const Corrections& c, const Are
     throw InputError(images.source(), "calibration",
                      "expected the bed's solids fraction " + std::to_string(target) +
                          " (2.9) to lie in (0, eps_max = " + std::to_string(eps_max) + "]");
+  double uncapped = 0;
   for (std::size_t t = 0; t < images.size(); ++t) {
     const Image img = corrected_frame(images, t, c);
     cal.frame_means.push_back(mean_intensity(img));
@@ -33,8 +34,10 @@ Calibration calibrate(const FrameSource& images, const Corrections& c, const Are
     } catch (const InputError& e) {
       throw InputError(images.frame_name(t), "calibration", e.what());
     }
+    uncapped += mean_solids_fraction_3d(img, cal.thresholds.back(), grid, 1.0) / target;
     if (progress) progress(static_cast<double>(t + 1) / images.size());
   }
+  cal.uncapped_ratio = images.size() ? uncapped / images.size() : 1;
   cal.fit = fit_temporal_constant(cal.thresholds, cal.frame_means);
   return cal;
 }

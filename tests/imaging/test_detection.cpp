@@ -165,6 +165,41 @@ TEST(Detection, TemporalCorrectionFromFittedCt) {
   EXPECT_GT(worst_without, 4 * worst_with);
 }
 
+// A cap that meets the target instead of the threshold (2.10, 2.14): a stagnant bed of two
+// area rows (the bottom one 90 % bright pixels, the one above 50 %, the rest dark "gaps") under
+// an empty, noisy view. Uncapped, the calibration finds the bed's threshold and its uncapped
+// ratio is 1. Capped at 0.6, below the bottom row's 0.9^1.5, the capped bed falls short of the
+// target at any threshold the bed's pixels set, so I_T falls into the background's noise, and
+// the ratio says so (particle-detect warns above kUncappedRatioWarning).
+TEST(Detection, UncappedRatioFlagsACapThatMetTheTarget) {
+  Image img(64, 64, 20.0f);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 3);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double bright = y >= 48 ? 0.9 : y >= 32 ? 0.5 : -1;
+      img.at(x, y) = static_cast<float>(bright < 0 ? 20 + noise(rng) : u(rng) < bright ? 200 : 60);
+    }
+  const TempDir dir("sfb_detect_cap");
+  for (int t = 0; t < 3; ++t)
+    write_image_file((dir.path / ("frame_" + std::to_string(10 + t) + ".png")).string(), img, 16);
+  const FrameSource seq = FrameSource::open((dir.path / "frame_*.png").string(), {});
+  Corrections c;
+  c.roi = {0, 0, 64, 64};
+  const AreaGrid g = make_area_grid(64, 64, 16, 16);
+  const double target = mean_solids_fraction_3d(img, 100, g, 1.0);
+  const Calibration open = calibrate(seq, c, g, target, 1.0);
+  EXPECT_NEAR(open.uncapped_ratio, 1.0, 1e-9);
+  EXPECT_GT(open.fit.threshold, 60.0);  // between the gaps' grey and the beads'
+  EXPECT_LT(open.fit.threshold, 200.0);
+  const Calibration capped = calibrate(seq, c, g, target, 0.6);
+  std::printf("cap 0.6: I_T %.3g (open %.3g), uncapped ratio %.3g\n", capped.fit.threshold,
+              open.fit.threshold, capped.uncapped_ratio);
+  EXPECT_LT(capped.fit.threshold, 35.0);  // in the background's noise (20 +- 3)
+  EXPECT_GT(capped.uncapped_ratio, kUncappedRatioWarning);
+}
+
 TEST(Detection, LocalTimeAverage) {
   const std::vector<double> m{1, 2, 3, 4, 5};
   const auto avg = local_time_average(m, 1);  // (2.6), fewer frames at the ends

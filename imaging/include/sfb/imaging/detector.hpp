@@ -33,7 +33,14 @@ struct Calibration {
   std::vector<double> thresholds;   // I_T per calibration frame (2.13)
   std::vector<double> frame_means;  // Ī per calibration frame (2.5)
   TemporalFit fit;                  // Fig. 2.6: I_T and c_t
+  // Mean over the frames of the uncapped mean eps_s,2D^1.5 at each frame's threshold over the
+  // target: 1 without a binding cap. Well above 1 the cap eps_max, not the threshold, met the
+  // target: the threshold fell towards the background (a bed whose packed areas, capped, cannot
+  // reach the target whole).
+  double uncapped_ratio = 1;
 };
+// Above this uncapped_ratio particle-detect warns.
+inline constexpr double kUncappedRatioWarning = 1.5;
 
 // Finds I_T for every frame of `images` (2.13 with 2.14) and fits c_t (Fig. 2.6).
 Calibration calibrate(const FrameSource& images, const Corrections& c, const AreaGrid& grid,
