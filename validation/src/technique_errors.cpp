@@ -70,9 +70,13 @@ CellGrid read_grid(const schema::Group& field) {
   const std::vector<double> h = field.group("grid").dataset("spacing").read<double>();
   const std::vector<double> o = field.group("grid").dataset("origin").read<double>();
   CellGrid g;
-  g.nx = static_cast<int>(n.at(0)), g.ny = static_cast<int>(n.at(1)),
+  g.nx = static_cast<int>(n.at(0));
+  g.ny = static_cast<int>(n.at(1));
   g.nz = static_cast<int>(n.at(2));
-  g.dx = h.at(0), g.dz = h.at(2), g.x0 = o.at(0), g.z0 = o.at(2);
+  g.dx = h.at(0);
+  g.dz = h.at(2);
+  g.x0 = o.at(0);
+  g.z0 = o.at(2);
   return g;
 }
 
@@ -205,7 +209,7 @@ ValueAndError piv_error(Measure m, const TechniqueFiles& files) {
   return over_frames(all.time.size(), [&](std::size_t a, std::size_t b) {
     imaging::PivData p = all;
     keep_frames(p.time, a, b), keep_frames(p.velocity, a, b), keep_frames(p.flags, a, b);
-    const imaging::PivComparison c = imaging::compare_piv(truth, p, 0.2);
+    const imaging::PivComparison c = imaging::compare_piv(truth, p, kPivMinimumFraction);
     if (m == Measure::kPivVxRms) return c.vx.rms;
     return m == Measure::kPivVzBias ? c.vz.bias : c.vz.rms;
   });

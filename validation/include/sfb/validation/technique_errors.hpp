@@ -31,6 +31,7 @@ TechniqueFiles technique_files(const std::string& dir);
 // The cells compared with the run's fields: those whose time-mean solids fraction is at least
 // this (the bed and the fountain, not the empty freeboard).
 inline constexpr double kFieldMinimumSolids = 0.05;
+inline constexpr double kPivMinimumFraction = 0.2;  // near-wall fraction of a compared area
 inline constexpr std::int64_t kPeptMinimumCount =
     3;  // samples per map cell compared (a 1 s record)
 
