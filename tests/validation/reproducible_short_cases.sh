@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The validation campaign is reproducible: the short versions of its first two cases
-# (validation/short_cases.toml) run through validation/Snakefile into a temporary folder, and
-# every value and uncertainty of their summaries equals the committed one
+# The validation campaign is reproducible: the short versions of its first cases and of the
+# like-for-like loop (validation/short_cases.toml) run through validation/Snakefile into a
+# temporary folder, and every value and uncertainty of their summaries equals the committed one
 # (validation/summaries/short) to round-off (relative 1e-9). Minutes on 2 threads (validate tier).
 # Usage: reproducible_short_cases.sh BIN_DIR SOURCE_DIR
 set -u
@@ -11,7 +11,7 @@ command -v snakemake >/dev/null || { echo "skipped: snakemake is not installed";
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
-cases=(umf-2.49mm-short pseudo2d-A-short)
+cases=(umf-2.49mm-short pseudo2d-A-short pseudo2d-A-measured-short)
 targets=()
 for c in "${cases[@]}"; do targets+=("$dir/summaries/$c.toml"); done
 snakemake --snakefile "$src/validation/Snakefile" --cores 2 -j 1 -d "$dir" "${targets[@]}" \
