@@ -58,8 +58,11 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
   sort_by_cell(p, box, wall_history, order);
   const std::size_t n = p.size();
 
-  // Two passes over the forward half of the 27-cell stencil: count, then fill.
-  auto visit = [&](std::size_t i, auto&& emit) {
+  // One pass over the forward half of the 27-cell stencil, in blocks of rows: each block lists
+  // its rows' partners in a buffer of its own (row_start_ holds the counts within the block),
+  // then the blocks are laid end to end in row order, so the list does not depend on which
+  // thread took which block.
+  auto visit = [&](std::size_t i, std::vector<std::int32_t>& out) {
     const Vec3 xi = p.position[i];
     const int ix = std::clamp(static_cast<int>((xi.x - lower_.x) / cell_.x), 0, nx_ - 1);
     const int iy = std::clamp(static_cast<int>((xi.y - lower_.y) / cell_.y), 0, ny_ - 1);
@@ -75,34 +78,51 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
                    std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i) + 1);
                j < cell_start_[c + 1]; ++j) {
             const double reach = p.radius[i] + p.radius[j] + skin_;
-            if (norm2(p.position[j] - xi) < reach * reach) emit(j);
+            if (norm2(p.position[j] - xi) < reach * reach) out.push_back(j);
           }
         }
       }
     }
   };
+  const std::size_t blocks = (n + kRowBlock - 1) / kRowBlock;
+  if (block_partners_.size() < blocks) block_partners_.resize(blocks);
   row_start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= detail::kSoftSphereParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t count = 0;
-    visit(i, [&](std::int32_t) { ++count; });
-    row_start_[i + 1] = count;
+  const auto block_count = static_cast<long>(blocks);
+#pragma omp parallel for schedule(dynamic, 1) if (n >= detail::kSoftSphereParallelMin)
+  for (long b = 0; b < block_count; ++b) {
+    std::vector<std::int32_t>& out = block_partners_[static_cast<std::size_t>(b)];
+    out.clear();
+    const std::size_t end = std::min(n, (static_cast<std::size_t>(b) + 1) * kRowBlock);
+    for (std::size_t i = static_cast<std::size_t>(b) * kRowBlock; i < end; ++i) {
+      visit(i, out);
+      row_start_[i + 1] = static_cast<std::int32_t>(out.size());
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
+  std::int32_t offset = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t end = std::min(n, (b + 1) * kRowBlock);
+    for (std::size_t i = b * kRowBlock; i < end; ++i) row_start_[i + 1] += offset;
+    offset += static_cast<std::int32_t>(block_partners_[b].size());
+  }
   const std::size_t pairs = static_cast<std::size_t>(row_start_[n]);
   neighbor_.resize(pairs);
   class_.resize(pairs);
   sqrt_m_ab_.resize(pairs);
   history_.assign(pairs, {});
-#pragma omp parallel for schedule(dynamic, 256) if (n >= detail::kSoftSphereParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = static_cast<std::size_t>(row_start_[i]);
-    visit(i, [&](std::int32_t j) {
-      neighbor_[k] = j;
-      class_[k] = species_class[static_cast<std::size_t>(p.species[i] * n_species + p.species[j])];
-      sqrt_m_ab_[k] = std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));  // (3.22)
-      ++k;
-    });
+#pragma omp parallel for schedule(dynamic, 1) if (n >= detail::kSoftSphereParallelMin)
+  for (long b = 0; b < block_count; ++b) {
+    const auto ub = static_cast<std::size_t>(b);
+    const std::size_t first = ub * kRowBlock, end = std::min(n, (ub + 1) * kRowBlock);
+    const std::int32_t* partner = block_partners_[ub].data() - row_start_[first];
+    for (std::size_t i = first; i < end; ++i)
+      for (std::int32_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+        const std::int32_t j = partner[k];
+        const auto uj = static_cast<std::size_t>(j), uk = static_cast<std::size_t>(k);
+        neighbor_[uk] = j;
+        class_[uk] =
+            species_class[static_cast<std::size_t>(p.species[i] * n_species + p.species[uj])];
+        sqrt_m_ab_[uk] = std::sqrt(p.mass[i] * p.mass[uj] / (p.mass[i] + p.mass[uj]));  // (3.22)
+      }
   }
   carry_history(order);
   derive_from_list();
@@ -215,7 +235,13 @@ std::size_t NeighborList::bytes() const {
          built_at_.capacity() * sizeof(Vec3) + cell_start_.capacity() * 4 +
          old_row_start_.capacity() * 4 + old_neighbor_.capacity() * 4 +
          old_history_.capacity() * sizeof(ContactHistory) + touching_.capacity() +
-         owner_.capacity() * 4;
+         owner_.capacity() * 4 + block_bytes();
+}
+
+std::size_t NeighborList::block_bytes() const {
+  std::size_t b = block_partners_.capacity() * sizeof(std::vector<std::int32_t>);
+  for (const std::vector<std::int32_t>& v : block_partners_) b += v.capacity() * 4;
+  return b;
 }
 
 }  // namespace sfb::dpm

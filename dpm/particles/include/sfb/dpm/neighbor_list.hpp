@@ -84,6 +84,7 @@ class NeighborList {
   // The pairs' owners, the most pairs in a slab and the touching flags (from the histories),
   // after a rebuild or a restore.
   void derive_from_list();
+  std::size_t block_bytes() const;
 
   double skin_;
   std::size_t rebuilds_ = 0;
@@ -101,6 +102,9 @@ class NeighborList {
   // The previous list, in the previous slot numbering, for carrying histories over.
   std::vector<std::int32_t> old_row_start_, old_neighbor_;
   std::vector<ContactHistory> old_history_;
+  // Each block of kRowBlock rows' partners during a rebuild (kept: no allocation per rebuild).
+  static constexpr std::size_t kRowBlock = 256;
+  std::vector<std::vector<std::int32_t>> block_partners_;
 };
 
 }  // namespace sfb::dpm
