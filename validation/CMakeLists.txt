@@ -4,6 +4,7 @@
 add_library(sfb_validation
   src/cases.cpp
   src/case_summary.cpp
+  src/flux_profile.cpp
   src/measures.cpp
   src/report.cpp
   src/technique_errors.cpp

@@ -1,6 +1,6 @@
 # validation tests: the cases file, the measures on records with known answers, the summaries
 # and the verdicts.
-sfb_gtest(test_validation SOURCES test_validation.cpp LIBS sfb::validation LABEL unit)
+sfb_gtest(test_validation SOURCES test_validation.cpp test_flux_profile.cpp LIBS sfb::validation LABEL unit)
 
 # The campaign reproducible: its short cases give the committed summaries (validate tier).
 add_test(NAME validation.reproducible_short_cases

@@ -274,7 +274,9 @@ TEST(ValidationReport, CostTableSetsVariantsBesideTheirBaseline) {
       std::string(SFB_SOURCE_DIR) +
       "/scenes/small_spout.toml\"\nset = [\"run.duration=0.3 s\", \"effects.collisions=hard\"]\n"
       "skip = \"0.1 s\"\n[[quantity]]\ncase = \"small-hard\"\nname = \"dominant_frequency\"\n"
-      "thesis = [5, 6]\ntolerance = \"0.5 Hz\"\n";
+      "thesis = [5, 6]\ntolerance = \"0.5 Hz\"\n"
+      "[[quantity]]\ncase = \"small\"\nname = \"flux_peak_13cm\"\n"
+      "[[quantity]]\ncase = \"small\"\nname = \"flux_up_width_13cm\"\n";
   // The [[case]] tables must come before the quantities: move the second case up.
   std::string ordered = text;
   const std::size_t second = ordered.find("[[case]]\nname = \"small-hard\"");
@@ -288,13 +290,17 @@ TEST(ValidationReport, CostTableSetsVariantsBesideTheirBaseline) {
   base.scene_hash = "a", hard.scene_hash = "b";
   base.stage_seconds = 60, base.timed_simulated = 1;
   hard.stage_seconds = 30, hard.timed_simulated = 1;
-  base.values = {mv("dominant_frequency", "Hz", 5.5, 0.2)};
+  base.values = {mv("dominant_frequency", "Hz", 5.5, 0.2), mv("flux_peak_13cm", "kg/m2 s", 790, 20),
+                 mv("flux_up_width_13cm", "m", 0.072, 0.002)};
   hard.values = {mv("dominant_frequency", "Hz", 7.0, 0.2)};
   const std::vector<ResultRow> rows = result_rows(c, {base, hard}, {"a", "b"});
   const std::string md = cost_markdown(c, {base, hard}, rows);
-  EXPECT_NE(md.find("| baseline | 5.5 ± 0.2 (pass) |  |  | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| baseline | 5.5 ± 0.2 (pass) |  |  | 790 ± 20; 0.072 ± 0.002 | 1 |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(
-      md.find("| hard spheres | 7 ± 0.2 (miss) |  |  | 0.5 | 0.5× | `effects.collisions=hard` |"),
+      md.find(
+          "| hard spheres | 7 ± 0.2 (miss) |  |  |  | 0.5 | 0.5× | `effects.collisions=hard` |"),
       std::string::npos)
       << md;
 }

@@ -110,6 +110,10 @@ const NamedChoice<Measure>& measures() {
           {"growth_share_first_3cm", Measure::kDepositionBelow3cm,
            "share of the absorbed droplet mass absorbed within 0.03 m above the spout mouth "
            "(Fig. 7.5)"},
+          {"flux_peak_13cm", Measure::kFluxPeak,
+           "the largest vertical time-mean solids flux across the width at 0.13 m (Fig. 5.20)"},
+          {"flux_up_width_13cm", Measure::kFluxUpwardWidth,
+           "the width of the upward stretch around it (Fig. 5.20: the peak's breadth)"},
           {"detection_eps_2d_rms", Measure::kDetectionEps2d,
            "particle-detect's eps_s,2D against the camera truth's near-wall area fraction, RMS "
            "over areas and frames (eqs. 2.11-2.12)"},
@@ -184,7 +188,10 @@ const char* measure_unit(Measure m) {
     case Measure::kFluxVsFieldBias:
     case Measure::kFluxVsFieldRms:
     case Measure::kWallFluxVsField:
+    case Measure::kFluxPeak:
       return "kg/m2 s";
+    case Measure::kFluxUpwardWidth:
+      return "m";
   }
   return "";
 }

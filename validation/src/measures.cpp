@@ -16,6 +16,7 @@
 #include "sfb/spectra/peaks.hpp"
 #include "sfb/spectra/power_spectrum.hpp"
 #include "sfb/sweep/point_summary.hpp"
+#include "sfb/validation/flux_profile.hpp"
 #include "sfb/validation/technique_errors.hpp"
 
 namespace sfb::validation {
@@ -523,6 +524,14 @@ CaseSummary measure_case(const Campaign& campaign, const Case& c, const std::str
           m.note =
               "the exact deposition map's cells whose top is at most 0.03 m above the distributor";
           break;
+        case Measure::kFluxPeak:
+        case Measure::kFluxUpwardWidth: {
+          const FluxProfileMeasures f =
+              flux_profile_measures(root, run, kFluxProfileHeight, c.skip, scene.duration);
+          v = q.measure == Measure::kFluxPeak ? f.peak : f.upward_width;
+          m.note = "/fields/solids_flux, linear between the cell centres around 0.13 m";
+          break;
+        }
         case Measure::kDetectionEps2d:
         case Measure::kDetectionEps3dBias:
         case Measure::kDetectionEps3d:

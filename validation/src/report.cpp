@@ -205,6 +205,12 @@ std::string cost_markdown(const Campaign& campaign, const std::vector<CaseSummar
       }
     return "";
   };
+  // Fig. 5.20's profile: "not run" once, else the peak and the width side by side.
+  auto flux = [&](const std::string& c) -> std::string {
+    const std::string peak = value(c, "flux_peak_13cm"), width = value(c, "flux_up_width_13cm");
+    if (peak == "not run" && width == "not run") return peak;
+    return peak.empty() && width.empty() ? "" : peak + "; " + width;
+  };
   auto cost = [&](const std::string& c) {
     const CaseSummary* s = summary_of(summaries, c);
     return s && s->status == "complete" ? s->minutes_per_simulated_second() : NAN;
@@ -216,10 +222,14 @@ std::string cost_markdown(const Campaign& campaign, const std::vector<CaseSummar
     if (!has_variants) continue;
     const double base_cost = cost(base.name);
     out += "Baseline " + base.name + ": " + base.description + ". Thesis: dominant frequency " +
-           "5-6 Hz, spout-fluidization (Table 5.2).\n\n";
+           "5-6 Hz, spout-fluidization (Table 5.2); at 0.13 m a relatively narrow peak of the "
+           "vertical "
+           "particle flux with Koch & Hill and the minimum closure, a broader one with the "
+           "conventional (Fig. 5.20, text).\n\n";
     out +=
-        "| variant | dominant frequency (Hz) | regime | RMS Δp (Pa) | min per simulated s | "
-        "cost vs baseline | --set |\n|---|---|---|---|---|---|---|\n";
+        "| variant | dominant frequency (Hz) | regime | RMS Δp (Pa) | Φ_z at 0.13 m: peak "
+        "(kg/m² s); upward width (m) | min per simulated s | cost vs baseline | --set "
+        "|\n|---|---|---|---|---|---|---|---|\n";
     for (const Case& v : campaign.cases) {
       if (v.name != base.name && v.baseline != base.name) continue;
       const double c = cost(v.name);
@@ -230,8 +240,8 @@ std::string cost_markdown(const Campaign& campaign, const std::vector<CaseSummar
         extra += (extra.empty() ? "`" : ", `") + v.set[i] + "`";
       out += "| " + cell(v.name == base.name ? "baseline" : v.description) + " | " +
              cell(value(v.name, "dominant_frequency")) + " | " + cell(value(v.name, "regime")) +
-             " | " + cell(value(v.name, "rms_dp")) + " | " + num(c) + " | " + ratio + " | " +
-             cell(extra) + " |\n";
+             " | " + cell(value(v.name, "rms_dp")) + " | " + cell(flux(v.name)) + " | " + num(c) +
+             " | " + ratio + " | " + cell(extra) + " |\n";
     }
     out += "\n";
   }

@@ -29,6 +29,8 @@ enum class Measure {
   kSigmaDiameterEnd,     // sigma_diameter_end: their standard deviation
   kNoGrowthFraction,     // no_growth_fraction: particles that did not grow over the run
   kDepositionBelow3cm,   // growth_share_first_3cm: droplet mass absorbed below 0.03 m
+  kFluxPeak,             // flux_peak_13cm: the vertical time-mean solids flux's peak at 0.13 m
+  kFluxUpwardWidth,      // flux_up_width_13cm: the width of its upward part there
   // The measurement techniques on the simulated flow (technique_errors.hpp):
   kDetectionEps2d,      // detection_eps_2d_rms: eps_s,2D against the near-wall fraction
   kDetectionEps3dBias,  // detection_eps_3d_bias: eps_s,3D against the volume fraction
