@@ -72,7 +72,7 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   eps.assign(grid_.cells(), 0.0);
   w.volume.resize(np);
   for (std::size_t i = 0; i < np; ++i) w.volume[i] = M_PI / 6 * d[i] * d[i] * d[i];
-  st.distribute_all<1>(kCells, {eps.data()}, w.volume);
+  st.distribute_all<1>(kCells, eps.data(), w.volume);
   const double v_cell = grid_.cell_volume();
   for (std::size_t c = 0; c < eps.size(); ++c) {
     eps[c] = 1 - eps[c] / v_cell;
@@ -88,8 +88,7 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
     interior(a, gas.velocity[A], u[A]);
-    beta[A].assign(u[A].size(), 0.0);
-    beta_v[A].assign(u[A].size(), 0.0);
+    w.beta_pair[A].assign(2 * u[A].size(), 0.0);
   }
   r.drag.resize(np);
   r.coefficient.resize(np);
@@ -137,7 +136,15 @@ void GasCoupling::map(const ParticleState& p, const GasState& gas, GasSources& s
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
     if (u[A].empty()) continue;  // no interior faces: one cell deep
-    st.distribute_all<2>(faces_of(a), {beta[A].data(), beta_v[A].data()}, reaction[A]);
+    st.distribute_all<2>(faces_of(a), w.beta_pair[A].data(), reaction[A]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    const auto A = static_cast<std::size_t>(a);
+    const std::vector<double>& pair = w.beta_pair[A];
+    beta[A].resize(u[A].size());
+    beta_v[A].resize(u[A].size());
+    for (std::size_t j = 0; j < u[A].size(); ++j)
+      beta[A][j] = pair[2 * j], beta_v[A][j] = pair[2 * j + 1];
   }
   // Back onto the gas's face arrays (boundary faces: no drag, their velocity is prescribed).
   for (int a = 0; a < 3; ++a) {

@@ -13,11 +13,14 @@ inline int omp_get_thread_num() {
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "sfb/core/error.hpp"
 
 namespace sfb::dpm {
 namespace {
+
+using Pair = double __attribute__((vector_size(16)));
 
 // Cumulative distribution of the 1-D profile at offset t from its centre (half-width r).
 double top_hat_cdf(double t, double r) {
@@ -256,7 +259,7 @@ void Mapping::stencils(const std::vector<Vec3>& x, const std::vector<double>& d_
 }
 
 template <std::size_t K>
-void ParticleStencils::distribute_all(Lattice l, const std::array<double*, K>& fields,
+void ParticleStencils::distribute_all(Lattice l, double* field,
                                       const std::vector<double>& values) const {
   const std::size_t np = size();
   std::vector<int>& bounds = plane_bounds_;
@@ -284,18 +287,29 @@ void ParticleStencils::distribute_all(Lattice l, const std::array<double*, K>& f
       const auto [first, end] = planes(l, p);
       if (end <= z0 || first >= z1) continue;
       const double* v = values.data() + K * p;
-      for_each(
-          l, p,
-          [&](std::size_t node, double w) {
-            for (std::size_t k = 0; k < K; ++k) fields[k][node] += w * v[k];
-          },
-          z0, z1);
+      if constexpr (K == 2) {
+        // A node's pair in one 16-byte load and store: w v_0 and w v_1 are the scalar products
+        // (no contraction), so the bits are those of adding them one by one.
+        const Pair vp = {v[0], v[1]};
+        for_each(
+            l, p,
+            [&](std::size_t node, double w) {
+              Pair f;
+              std::memcpy(&f, field + 2 * node, sizeof f);
+              f += w * vp;
+              std::memcpy(field + 2 * node, &f, sizeof f);
+            },
+            z0, z1);
+      } else {
+        for_each(
+            l, p, [&](std::size_t node, double w) { field[node] += w * v[0]; }, z0, z1);
+      }
     }
   }
 }
-template void ParticleStencils::distribute_all<1>(Lattice, const std::array<double*, 1>&,
+template void ParticleStencils::distribute_all<1>(Lattice, double*,
                                                   const std::vector<double>&) const;
-template void ParticleStencils::distribute_all<2>(Lattice, const std::array<double*, 2>&,
+template void ParticleStencils::distribute_all<2>(Lattice, double*,
                                                   const std::vector<double>&) const;
 
 std::vector<double> Mapping::porosity(const std::vector<Vec3>& x,

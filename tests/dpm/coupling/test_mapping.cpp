@@ -194,8 +194,9 @@ TEST(Mapping, WholeSetFormsGiveTheBitsOfOneParticleAtATime) {
 #ifdef _OPENMP
       omp_set_num_threads(threads);
 #endif
-      std::vector<double> a2(nodes, 0.0), b2(nodes, 0.0);
-      st.distribute_all<2>(lattice, {a2.data(), b2.data()}, values);
+      std::vector<double> pair(2 * nodes, 0.0), a2(nodes), b2(nodes);
+      st.distribute_all<2>(lattice, pair.data(), values);
+      for (std::size_t j = 0; j < nodes; ++j) a2[j] = pair[2 * j], b2[j] = pair[2 * j + 1];
       ASSERT_EQ(0, std::memcmp(a.data(), a2.data(), nodes * sizeof(double))) << l << threads;
       ASSERT_EQ(0, std::memcmp(b.data(), b2.data(), nodes * sizeof(double))) << l << threads;
     }

@@ -31,9 +31,9 @@ struct CouplingResult {
   // map()'s work arrays, kept between flow steps (no allocation, no fresh pages per step).
   struct Work {
     std::vector<double> diameter, volume;
-    // Per axis, on the interior faces: the gas velocity, beta, beta v_p; per particle: its
-    // beta V and beta V v_p to distribute.
-    std::array<std::vector<double>, 3> u, beta, beta_v, reaction;
+    // Per axis, on the interior faces: the gas velocity, beta, beta v_p (and the two
+    // interleaved, as distributed); per particle: its beta V and beta V v_p to distribute.
+    std::array<std::vector<double>, 3> u, beta, beta_v, beta_pair, reaction;
   } work;
 };
 

@@ -84,13 +84,13 @@ class ParticleStencils {
   void distribute(Lattice l, std::vector<double>& field, std::size_t p, double value) const {
     for_each(l, p, [&](std::size_t node, double w) { field[node] += w * value; });
   }
-  // distribute() of every particle p in order, K fields at once: fields[k][j] += w_j
-  // values[K p + k] (3.5, 3.48). On several threads each thread adds only into its own range of
-  // the lattice's z-planes (an equal share of the particles), so every node still sums its
-  // particles in particle order: the same bits on any number of threads. K = 1 or 2.
+  // distribute() of every particle p in order, K fields at once, interleaved node by node:
+  // field[K j + k] += w_j values[K p + k] (3.5, 3.48; a node's K values loaded and stored
+  // together). On several threads each thread adds only into its own range of the lattice's
+  // z-planes (an equal share of the particles), so every node still sums its particles in
+  // particle order: the same bits on any number of threads. K = 1 or 2.
   template <std::size_t K>
-  void distribute_all(Lattice l, const std::array<double*, K>& fields,
-                      const std::vector<double>& values) const;
+  void distribute_all(Lattice l, double* field, const std::vector<double>& values) const;
 
  private:
   friend class Mapping;
