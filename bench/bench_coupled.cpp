@@ -5,6 +5,7 @@
 //   CASE  case_a  scenes/pseudo2d_case_A.toml  developed 1.5 s, timed 0.1 s (soft spheres)
 //         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets)
 //         a1      scenes/3d_case_A1.toml       developed 0.6 s, timed 0.01 s (soft, 3-D)
+//         a2      scenes/3d_case_A2.toml       developed 0.6 s, timed 0.01 s (hard, 3-D)
 // Prints the stage shares, particle-steps per second, resident bytes per particle and the
 // state's checksum (the same bits before and after a change that keeps the algorithm); then
 // times the soft-sphere anchor bed (bench_dem's) for ~2 s and prints the ratio of the two
@@ -41,6 +42,7 @@ constexpr BenchCase kCases[] = {
     {"case_a", "scenes/pseudo2d_case_A.toml", 1.5, 0.1},
     {"g2", "scenes/granulator_G2.toml", 0.5, 0.02},
     {"a1", "scenes/3d_case_A1.toml", 0.6, 0.01},
+    {"a2", "scenes/3d_case_A2.toml", 0.6, 0.01},
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -94,14 +96,14 @@ double anchor_rate() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_coupled case_a|g2|a1 [timed_seconds] [skin_m]\n");
+    std::fprintf(stderr, "usage: bench_coupled case_a|g2|a1|a2 [timed_seconds] [skin_m]\n");
     return 2;
   }
   const BenchCase* c = nullptr;
   for (const BenchCase& k : kCases)
     if (std::string(argv[1]) == k.name) c = &k;
   if (c == nullptr) {
-    std::fprintf(stderr, "bench_coupled: unknown case %s (case_a, g2, a1)\n", argv[1]);
+    std::fprintf(stderr, "bench_coupled: unknown case %s (case_a, g2, a1, a2)\n", argv[1]);
     return 2;
   }
   const double timed = argc > 2 ? std::atof(argv[2]) : c->timed;
