@@ -61,22 +61,21 @@ ProfileReader open_profile(const schema::Group& root, const std::string& run, do
 
 }  // namespace
 
-std::vector<double> vertical_flux_profile(const schema::Group& root, const std::string& run,
-                                          double height, double from, double to) {
-  const ProfileReader r = open_profile(root, run, height);
-  std::vector<double> sum(r.nx, 0.0);
-  std::size_t frames = 0;
-  for (std::size_t t = 0; t < r.series.frames(); ++t) {
-    if (r.series.time[t] < from - 1e-12 || r.series.time[t] >= to - 1e-12) continue;
-    const std::vector<double> v = r.series.read_frame<double>(t);
-    ++frames;
-    for (std::size_t j = 0; j < r.ny; ++j)
-      for (std::size_t i = 0; i < r.nx; ++i) {
-        const std::size_t lower = (r.below * r.ny + j) * r.nx + i;
-        const std::size_t upper = r.nz > 1 ? lower + r.ny * r.nx : lower;
-        sum[i] += (1 - r.upper_weight) * v[3 * lower + 2] + r.upper_weight * v[3 * upper + 2];
-      }
-  }
+namespace {
+
+// Adds frame t's profile (the vertical component at the height, averaged later) into sum.
+void add_frame(const ProfileReader& r, std::size_t t, std::vector<double>& sum) {
+  const std::vector<double> v = r.series.read_frame<double>(t);
+  for (std::size_t j = 0; j < r.ny; ++j)
+    for (std::size_t i = 0; i < r.nx; ++i) {
+      const std::size_t lower = (r.below * r.ny + j) * r.nx + i;
+      const std::size_t upper = r.nz > 1 ? lower + r.ny * r.nx : lower;
+      sum[i] += (1 - r.upper_weight) * v[3 * lower + 2] + r.upper_weight * v[3 * upper + 2];
+    }
+}
+
+std::vector<double> mean_of(std::vector<double> sum, std::size_t frames, const ProfileReader& r,
+                            const std::string& run, double from, double to) {
   if (frames == 0)
     throw InputError(
         run, "/fields/solids_flux",
@@ -85,22 +84,53 @@ std::vector<double> vertical_flux_profile(const schema::Group& root, const std::
   return sum;
 }
 
+}  // namespace
+
+std::vector<double> vertical_flux_profile(const schema::Group& root, const std::string& run,
+                                          double height, double from, double to) {
+  const ProfileReader r = open_profile(root, run, height);
+  std::vector<double> sum(r.nx, 0.0);
+  std::size_t frames = 0;
+  for (std::size_t t = 0; t < r.series.frames(); ++t) {
+    if (r.series.time[t] < from - 1e-12 || r.series.time[t] >= to - 1e-12) continue;
+    add_frame(r, t, sum);
+    ++frames;
+  }
+  return mean_of(std::move(sum), frames, r, run, from, to);
+}
+
 FluxProfileMeasures flux_profile_measures(const schema::Group& root, const std::string& run,
                                           double height, double skip, double end) {
-  const double h = open_profile(root, run, height).dx;
-  auto peak_of = [](const std::vector<double>& f) { return *std::max_element(f.begin(), f.end()); };
-  const std::vector<double> whole = vertical_flux_profile(root, run, height, skip, end + 1);
-  std::vector<double> peaks, widths;
+  // One pass over the frames: the whole record's sum and each segment's (a frame on a
+  // segment's bound opens the next, as in vertical_flux_profile).
+  const ProfileReader r = open_profile(root, run, height);
   const double length = (end - skip) / kSegments;
-  for (int k = 0; k < kSegments; ++k) {
-    const double a = skip + k * length;
-    const std::vector<double> f =
-        vertical_flux_profile(root, run, height, a, k + 1 == kSegments ? end + 1 : a + length);
-    peaks.push_back(peak_of(f));
-    widths.push_back(upward_width(f, h));
+  std::vector<double> whole(r.nx, 0.0);
+  std::vector<std::vector<double>> part(kSegments, std::vector<double>(r.nx, 0.0));
+  std::size_t frames = 0;
+  std::vector<std::size_t> part_frames(kSegments, 0);
+  for (std::size_t t = 0; t < r.series.frames(); ++t) {
+    const double time = r.series.time[t];
+    if (time < skip - 1e-12 || time >= end + 1 - 1e-12) continue;
+    add_frame(r, t, whole);
+    ++frames;
+    const auto k = static_cast<std::size_t>(
+        std::clamp(std::floor((time - skip + 1e-12) / length), 0.0, kSegments - 1.0));
+    add_frame(r, t, part[k]);
+    ++part_frames[k];
   }
-  return {{peak_of(whole), standard_error(peaks)},
-          {upward_width(whole, h), standard_error(widths)}};
+  auto peak_of = [](const std::vector<double>& f) { return *std::max_element(f.begin(), f.end()); };
+  const std::vector<double> mean = mean_of(std::move(whole), frames, r, run, skip, end);
+  std::vector<double> peaks, widths;
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    const double a = skip + static_cast<double>(k) * length;
+    const std::vector<double> f =
+        mean_of(std::move(part[k]), part_frames[k], r, run, a, a + length);
+    peaks.push_back(peak_of(f));
+    widths.push_back(upward_width(f, r.dx));
+  }
+  return {{peak_of(mean), standard_error(peaks)},
+          {upward_width(mean, r.dx), standard_error(widths)}};
 }
 
 }  // namespace sfb::validation
