@@ -3,7 +3,12 @@
 //   build/bench/bench_coupled CASE [timed_seconds] [skin_m]   (skin: the Verlet skin of the timed
 //   stretch instead of the scene's; the contacts are the same, only the cost differs)
 //   CASE  case_a  scenes/pseudo2d_case_A.toml  developed 1.5 s, timed 0.1 s (soft spheres)
-//         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets)
+//         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets;
+//                 the spout still forming: ~0.8 collisions per particle and flow step)
+//         g2_5s   scenes/granulator_G2.toml    developed 5 s, timed 0.02 s (the bed fully
+//                 fluidised, ~3 collisions per particle and flow step; made with the validation
+//                 case's --set values, so the checkpoint of a validation run of G2 at 5 s,
+//                 copied to developed_g2_5s.checkpoint.h5, serves as the cached state)
 //         a1      scenes/3d_case_A1.toml       developed 0.6 s, timed 0.01 s (soft, 3-D)
 //         a2      scenes/3d_case_A2.toml       developed 0.6 s, timed 0.01 s (hard, 3-D)
 // Prints the stage shares, particle-steps per second, resident bytes per particle and the
@@ -19,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "anchor_bed.hpp"
 #include "sfb/dpm/checkpoint.hpp"
@@ -36,13 +42,22 @@ struct BenchCase {
   const char* name;
   const char* scene;
   double developed, timed;  // s
+  // The scene's --set values; none: without output and run on past any stretch. Either way the
+  // bench writes no output (it steps the Simulation alone).
+  std::vector<std::string> set;
 };
 
-constexpr BenchCase kCases[] = {
-    {"case_a", "scenes/pseudo2d_case_A.toml", 1.5, 0.1},
-    {"g2", "scenes/granulator_G2.toml", 0.5, 0.02},
-    {"a1", "scenes/3d_case_A1.toml", 0.6, 0.01},
-    {"a2", "scenes/3d_case_A2.toml", 0.6, 0.01},
+const BenchCase kCases[] = {
+    {"case_a", "scenes/pseudo2d_case_A.toml", 1.5, 0.1, {}},
+    {"g2", "scenes/granulator_G2.toml", 0.5, 0.02, {}},
+    {"g2_5s",
+     "scenes/granulator_G2.toml",
+     5.0,
+     0.02,
+     {"run.duration=20 s", "output.particles=1 Hz",
+      "output.fields=0 Hz"}},  // validation/cases.toml
+    {"a1", "scenes/3d_case_A1.toml", 0.6, 0.01, {}},
+    {"a2", "scenes/3d_case_A2.toml", 0.6, 0.01, {}},
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -63,11 +78,12 @@ double resident_bytes() {  // VmRSS of /proc/self/status
   return 0;
 }
 
-Scene scene_of(const BenchCase& c, double duration) {
-  // No output: the bench times the model, not the writing.
-  return load_scene(std::string(SFB_SOURCE_DIR) + "/" + c.scene,
-                    {"run.duration=" + std::to_string(duration) + " s", "output.particles=0 Hz",
-                     "output.fields=0 Hz"});
+Scene scene_of(const BenchCase& c) {
+  std::vector<std::string> set = c.set;
+  if (set.empty())
+    set = {"run.duration=" + std::to_string(c.developed + 100) + " s", "output.particles=0 Hz",
+           "output.fields=0 Hz"};
+  return load_scene(std::string(SFB_SOURCE_DIR) + "/" + c.scene, set);
 }
 
 double sum(const StageTimes& t) {
@@ -96,21 +112,21 @@ double anchor_rate() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_coupled case_a|g2|a1|a2 [timed_seconds] [skin_m]\n");
+    std::fprintf(stderr, "usage: bench_coupled case_a|g2|g2_5s|a1|a2 [timed_seconds] [skin_m]\n");
     return 2;
   }
   const BenchCase* c = nullptr;
   for (const BenchCase& k : kCases)
     if (std::string(argv[1]) == k.name) c = &k;
   if (c == nullptr) {
-    std::fprintf(stderr, "bench_coupled: unknown case %s (case_a, g2, a1, a2)\n", argv[1]);
+    std::fprintf(stderr, "bench_coupled: unknown case %s (case_a, g2, g2_5s, a1, a2)\n", argv[1]);
     return 2;
   }
   const double timed = argc > 2 ? std::atof(argv[2]) : c->timed;
   const double skin = argc > 3 ? std::atof(argv[3]) : 0;  // m, 0: the scene's
   const std::string cache = std::string("developed_") + c->name + ".checkpoint.h5";
   // One scene (its duration past any stretch) for the cached state and every timed stretch.
-  Scene scene = scene_of(*c, c->developed + 100);
+  Scene scene = scene_of(*c);
   Simulation sim(scene);
   const auto developed_steps =
       static_cast<std::int64_t>(std::llround(c->developed / scene.flow_dt));
@@ -131,6 +147,8 @@ int main(int argc, char** argv) {
   const StageTimes before = sim.stages();
   const SoftSphereCounters counted =
       sim.soft_spheres() ? sim.soft_spheres()->counters() : SoftSphereCounters{};
+  const HardSphereCounters hard_counted =
+      sim.hard_spheres() ? sim.hard_spheres()->counters() : HardSphereCounters{};
   const auto timed_steps = static_cast<std::int64_t>(std::llround(timed / scene.flow_dt));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.steps() < developed_steps + timed_steps) sim.step();
@@ -166,6 +184,15 @@ int main(int argc, char** argv) {
         steps / std::max<double>(1, static_cast<double>(c.rebuilds - counted.rebuilds)),
         static_cast<double>(c.pair_evaluations - counted.pair_evaluations) /
             (steps * static_cast<double>(n)));
+  }
+  if (const HardSphereSolver* hard = sim.hard_spheres()) {
+    const HardSphereCounters& c = hard->counters();
+    const double steps = static_cast<double>(c.flow_steps - hard_counted.flow_steps);
+    const double collisions = static_cast<double>(c.collisions - hard_counted.collisions);
+    std::printf(
+        "  hard spheres: %.2f collisions per particle and flow step, %.3g collisions per s of "
+        "the particle stage\n",
+        collisions / (steps * static_cast<double>(n)), collisions / d.particles.seconds);
   }
   const double anchor = anchor_rate();
   std::printf("  anchor bed %.3g particle-steps/s; coupled / anchor %.3f\n", anchor, rate / anchor);
