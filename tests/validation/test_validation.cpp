@@ -325,7 +325,7 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
       "[[case]]\nname = \"benched\"\nscene = \"" +
       demo +
       "\"\nset = [\"run.duration=2 s\"]\n"
-      "expected_minutes_per_s = 3\nexpected_source = \"a bench\"\n"
+      "expected_minutes_per_s = 3\nexpected_source = \"a bench\"\nthreads = 1\n"
       "[[case]]\nname = \"unknown\"\nscene = \"" +
       demo +
       "\"\nset = [\"run.duration=1 s\"]\n"
@@ -337,15 +337,23 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
   ran.scene_hash = "a";
   ran.stage_seconds = 120, ran.timed_simulated = 0.3;  // 6.667 min per simulated s
   const std::string md = results_markdown(c, {ran}, result_rows(c, {ran}, {"a"}));
-  EXPECT_NE(md.find("| same-scene |  | 0.6 s | 0.06667 h (6.667 min per simulated s) | the mean "
-                    "of this scene's 1 complete run | no summary |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| same-scene |  | 0.6 s | 2 | 0.06667 h (6.667 min per simulated s) | the mean "
+              "of this scene's 1 complete run | no summary |"),
+      std::string::npos)
       << md;
-  EXPECT_NE(md.find("| benched |  | 2 s | 0.1 h (3 min per simulated s) | a bench | no summary |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| benched |  | 2 s | 1 | 0.1 h (3 min per simulated s) | a bench | no summary |"),
+      std::string::npos)
       << md;
-  EXPECT_NE(md.find("| unknown |  | 1 s |  | no estimate | no summary |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| unknown |  | 1 s | 2 |  | no estimate | no summary |"), std::string::npos)
+      << md;
   EXPECT_EQ(md.find("| ran |  | 0.3 s"), std::string::npos) << md;
+  // 0.06667 h on two threads and 0.1 h on one, which runs beside another: 0.1167 h in all.
+  EXPECT_NE(md.find("in all 0.1667 h for those with an estimate; 0.1 h of it in cases of one "
+                    "thread, which run two at a time, so about 0.1167 h of the machine"),
+            std::string::npos)
+      << md;
   expect_refusal("no_source.toml",
                  "format = \"sfb-validation 1\"\n[[case]]\nname = \"x\"\nscene = \"" + scene +
                      "\"\nexpected_minutes_per_s = 3\n[[quantity]]\ncase = \"x\"\nname = "

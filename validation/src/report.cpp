@@ -109,12 +109,14 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
   return out;
 }
 
-// The cases without a complete summary, each with its expected wall time: from the complete
-// runs of the same scene (their mean wall minutes per simulated second), else from the case's
-// expected_minutes_per_s (a bench's figure), else none.
+// The cases without a complete summary, each with its expected wall time on its threads: from
+// the complete runs of the same scene (their mean wall minutes per simulated second), else from
+// the case's expected_minutes_per_s (a bench's figure), else none. Cases of one thread run two
+// at a time on the two cores (validation/Snakefile, --cores 2), so they count half in the
+// campaign's wall time.
 std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSummary>& summaries) {
   std::string rows;
-  double total_hours = 0;
+  double total_hours = 0, one_thread_hours = 0;
   for (const Case& c : campaign.cases) {
     const CaseSummary* s = summary_of(summaries, c.name);
     if (s != nullptr && s->status == "complete") continue;
@@ -143,17 +145,20 @@ std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSum
     if (!std::isnan(rate)) {
       const double hours = rate * c.simulated / 60;
       total_hours += hours;
+      if (c.threads == 1) one_thread_hours += hours;
       wall = num(hours) + " h (" + num(rate) + " min per simulated s)";
     }
     rows += "| " + cell(c.name) + " | " + cell(c.description) + " | " + num(c.simulated) + " s | " +
-            wall + " | " + cell(basis) + " | " + state + " |\n";
+            std::to_string(c.threads) + " | " + wall + " | " + cell(basis) + " | " + state + " |\n";
   }
   if (rows.empty()) return "";
-  return "\nNot run yet, with the wall time each is expected to take on this machine (2 threads; "
-         "in all " +
-         num(total_hours) +
-         " h for those with an estimate):\n\n| case | what | simulated | expected wall time | "
-         "basis | state |\n|---|---|---|---|---|---|\n" +
+  return "\nNot run yet, with the wall time each is expected to take on this machine on its "
+         "threads (in all " +
+         num(total_hours) + " h for those with an estimate; " + num(one_thread_hours) +
+         " h of it in cases of one thread, which run two at a time, so about " +
+         num(total_hours - one_thread_hours / 2) +
+         " h of the machine):\n\n| case | what | simulated | threads | expected wall time | "
+         "basis | state |\n|---|---|---|---|---|---|---|\n" +
          rows;
 }
 
