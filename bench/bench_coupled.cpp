@@ -189,10 +189,15 @@ int main(int argc, char** argv) {
     const HardSphereCounters& c = hard->counters();
     const double steps = static_cast<double>(c.flow_steps - hard_counted.flow_steps);
     const double collisions = static_cast<double>(c.collisions - hard_counted.collisions);
+    const double walls = static_cast<double>(c.wall_collisions - hard_counted.wall_collisions);
+    const double elastic =
+        static_cast<double>(c.elastic_collisions - hard_counted.elastic_collisions);
     std::printf(
-        "  hard spheres: %.2f collisions per particle and flow step, %.3g collisions per s of "
-        "the particle stage\n",
-        collisions / (steps * static_cast<double>(n)), collisions / d.particles.seconds);
+        "  hard spheres: %.2f collisions per particle and flow step (%.1f %% of them and of the "
+        "wall collisions made elastic by the TC safeguard), %.3g collisions per s of the "
+        "particle stage\n",
+        collisions / (steps * static_cast<double>(n)), 100 * elastic / (collisions + walls),
+        collisions / d.particles.seconds);
   }
   const double anchor = anchor_rate();
   std::printf("  anchor bed %.3g particle-steps/s; coupled / anchor %.3f\n", anchor, rate / anchor);
