@@ -67,19 +67,19 @@ void NeighborList::rebuild(ParticleState& p, const BoxWalls& box,
     const int ix = std::clamp(static_cast<int>((xi.x - lower_.x) / cell_.x), 0, nx_ - 1);
     const int iy = std::clamp(static_cast<int>((xi.y - lower_.y) / cell_.y), 0, ny_ - 1);
     const int iz = std::clamp(static_cast<int>((xi.z - lower_.z) / cell_.z), 0, nz_ - 1);
+    // z is the cells' fastest index, so the three cells dz = -1, 0, 1 of a column are one run
+    // of rows: six runs, each in ascending rows as the cells one by one would give them.
+    const int z_lo = std::max(iz - 1, 0), z_hi = std::min(iz + 1, nz_ - 1);
     for (int dx = 0; dx <= 1; ++dx) {
       if (ix + dx >= nx_) continue;
       for (int dy = -1; dy <= 1; ++dy) {
         if (iy + dy < 0 || iy + dy >= ny_) continue;
-        for (int dz = -1; dz <= 1; ++dz) {
-          if (iz + dz < 0 || iz + dz >= nz_) continue;
-          const int c = ((ix + dx) * ny_ + iy + dy) * nz_ + iz + dz;
-          for (std::int32_t j =
-                   std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i) + 1);
-               j < cell_start_[c + 1]; ++j) {
-            const double reach = p.radius[i] + p.radius[j] + skin_;
-            if (norm2(p.position[j] - xi) < reach * reach) out.push_back(j);
-          }
+        const int column = ((ix + dx) * ny_ + iy + dy) * nz_;
+        for (std::int32_t j = std::max<std::int32_t>(cell_start_[column + z_lo],
+                                                     static_cast<std::int32_t>(i) + 1);
+             j < cell_start_[column + z_hi + 1]; ++j) {
+          const double reach = p.radius[i] + p.radius[j] + skin_;
+          if (norm2(p.position[j] - xi) < reach * reach) out.push_back(j);
         }
       }
     }
