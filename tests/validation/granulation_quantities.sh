@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The granulation quantities of the validation campaign (Table 7.5, section 7.4.1, Fig. 7.5) on
-# the small granulator: sfb-validate's sigma_diameter_end, no_growth_fraction and
-# growth_share_first_3cm equal what granulate computes from the same run (its PSD, its
-# per-particle diameters and its exact deposition map) to round-off.
+# the small granulator: sfb-validate's mean and sigma of the diameters at the end and their
+# changes over the run, no_growth_fraction and growth_share_first_3cm equal what granulate
+# computes from the same run (its PSD, its per-particle diameters and its exact deposition map)
+# to round-off.
 # Usage: granulation_quantities.sh BIN_DIR SOURCE_DIR
 set -u
 bin=$(cd "$1" && pwd)
@@ -17,7 +18,8 @@ format = "sfb-validation 1"
 name = "gran"
 scene = "$src/scenes/granulator_small.toml"
 TOML
-for q in mean_diameter_end sigma_diameter_end no_growth_fraction growth_share_first_3cm; do
+for q in mean_diameter_end sigma_diameter_end mean_diameter_growth sigma_diameter_change \
+  no_growth_fraction growth_share_first_3cm; do
   printf '[[quantity]]\ncase = "gran"\nname = "%s"\n' "$q" >>cases.toml
 done
 "$bin/dpm-run" -q "$src/scenes/granulator_small.toml" -o run.h5 >/dev/null 2>&1 &&
@@ -43,6 +45,11 @@ close() {  # close WHAT A B: equal to a relative 1e-9
 mm() { awk '{ printf "%.17g", 1e3 * $1 }'; }  # granulate writes m, the summary mm
 close sigma_diameter_end "$(summary sigma_diameter_end)" "$(values psd/sd_after | mm)"
 close mean_diameter_end "$(summary mean_diameter_end)" "$(values psd/mean_after | mm)"
+difference() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.17g", a - b }'; }
+close mean_diameter_growth "$(summary mean_diameter_growth)" \
+  "$(difference "$(values psd/mean_after | mm)" "$(values psd/mean_before | mm)")"
+close sigma_diameter_change "$(summary sigma_diameter_change)" \
+  "$(difference "$(values psd/sd_after | mm)" "$(values psd/sd_before | mm)")"
 paste <(values per_particle/diameter_initial) <(values per_particle/diameter_final) >d.txt
 close no_growth_fraction "$(summary no_growth_fraction)" \
   "$(awk '{ n++; if (!($2 > $1)) s++ } END { printf "%.17g", s / n }' d.txt)"

@@ -107,6 +107,12 @@ const NamedChoice<Measure>& measures() {
           {"no_growth_fraction", Measure::kNoGrowthFraction,
            "share of the particles that did not grow between the first and the last frame "
            "(section 7.4.1)"},
+          {"mean_diameter_growth", Measure::kMeanDiameterGrowth,
+           "the mean diameter's change from the first frame to the last, over the particles in "
+           "both (Table 7.5: 2.9493 -> 3.0209 mm)"},
+          {"sigma_diameter_change", Measure::kSigmaDiameterChange,
+           "the standard deviation's change of the diameters over the same particles (Table "
+           "7.5)"},
           {"growth_share_first_3cm", Measure::kDepositionBelow3cm,
            "share of the absorbed droplet mass absorbed within 0.03 m above the spout mouth "
            "(Fig. 7.5)"},
@@ -168,6 +174,8 @@ const char* measure_unit(Measure m) {
       return "1";
     case Measure::kMeanDiameterEnd:
     case Measure::kSigmaDiameterEnd:
+    case Measure::kMeanDiameterGrowth:
+    case Measure::kSigmaDiameterChange:
       return "mm";
     case Measure::kNoGrowthFraction:
     case Measure::kDepositionBelow3cm:

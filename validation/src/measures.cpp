@@ -210,7 +210,15 @@ ValueAndError mean_diameter_end(const schema::Group& root, const std::string& pa
   return {mean_of(d), sd / std::sqrt(static_cast<double>(d.size()))};
 }
 
-// The diameters' sample standard deviation (N - 1) in the last frame, mm; uncertainty
+// The sample standard deviation (N - 1) of at least two values.
+double sample_sd(const std::vector<double>& d) {
+  const double m = mean_of(d);
+  double s = 0;
+  for (double x : d) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(d.size() - 1));
+}
+
+// The diameters' sample standard deviation in the last frame, mm; uncertainty
 // sigma / sqrt(2 (N - 1)) (a normal sample's).
 ValueAndError sigma_diameter_end(const schema::Group& root, const std::string& path) {
   const schema::SeriesView r = radius_frames(root, path, 1);
@@ -218,11 +226,50 @@ ValueAndError sigma_diameter_end(const schema::Group& root, const std::string& p
   for (double v : r.read_frame<double>(r.frames() - 1))
     if (v > 0) d.push_back(2e3 * v);
   if (d.size() < 2) throw InputError(path, "/particles/all/radius", "expected two particles");
-  const double m = mean_of(d);
-  double s = 0;
-  for (double x : d) s += (x - m) * (x - m);
-  const double sd = std::sqrt(s / (d.size() - 1));
-  return {sd, sd / std::sqrt(2.0 * (d.size() - 1))};
+  const double sd = sample_sd(d);
+  return {sd, sd / std::sqrt(2.0 * static_cast<double>(d.size() - 1))};
+}
+
+// The diameters (mm) of the particles in both the first and the last frame (column i is one
+// particle in every frame; radius 0: it left through an open face).
+std::pair<std::vector<double>, std::vector<double>> first_and_last_diameters(
+    const schema::Group& root, const std::string& path) {
+  const schema::SeriesView r = radius_frames(root, path, 2);
+  const std::vector<double> first = r.read_frame<double>(0);
+  const std::vector<double> last = r.read_frame<double>(r.frames() - 1);
+  std::vector<double> a, b;
+  for (std::size_t i = 0; i < first.size() && i < last.size(); ++i)
+    if (first[i] > 0 && last[i] > 0) a.push_back(2e3 * first[i]), b.push_back(2e3 * last[i]);
+  if (a.size() < 2 * kSegments)
+    throw InputError(
+        path, "/particles/all/radius",
+        "expected " + std::to_string(2 * kSegments) + " particles in the first and the last frame");
+  return {a, b};
+}
+
+// The mean diameter's change over the run, mm; uncertainty the standard error of the
+// particles' own changes (the same particles at both ends).
+ValueAndError mean_diameter_growth(const schema::Group& root, const std::string& path) {
+  const auto [a, b] = first_and_last_diameters(root, path);
+  std::vector<double> change(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) change[i] = b[i] - a[i];
+  return {mean_of(b) - mean_of(a),
+          std::sqrt(spectra::variance(change) / static_cast<double>(change.size()))};
+}
+
+// The sample standard deviation (N - 1) of the diameters over the same particles: its change
+// from the first frame to the last, mm; uncertainty the standard error of that change over
+// kSegments groups of the particles (every kSegments-th one).
+ValueAndError sigma_diameter_change(const schema::Group& root, const std::string& path) {
+  const auto [a, b] = first_and_last_diameters(root, path);
+  std::vector<double> parts;
+  for (int k = 0; k < kSegments; ++k) {
+    std::vector<double> ga, gb;
+    for (std::size_t i = static_cast<std::size_t>(k); i < a.size(); i += kSegments)
+      ga.push_back(a[i]), gb.push_back(b[i]);
+    parts.push_back(sample_sd(gb) - sample_sd(ga));
+  }
+  return {sample_sd(b) - sample_sd(a), standard_error(parts)};
 }
 
 // The share of particles whose radius in the last frame is that of the first (column i is one
@@ -518,6 +565,12 @@ CaseSummary measure_case(const Campaign& campaign, const Case& c, const std::str
           break;
         case Measure::kNoGrowthFraction:
           v = no_growth_fraction(root, run);
+          break;
+        case Measure::kMeanDiameterGrowth:
+          v = mean_diameter_growth(root, run);
+          break;
+        case Measure::kSigmaDiameterChange:
+          v = sigma_diameter_change(root, run);
           break;
         case Measure::kDepositionBelow3cm:
           v = deposition_below(root, run, 0.03);

@@ -28,6 +28,8 @@ enum class Measure {
   kMeanDiameterEnd,      // mean_diameter_end: the particles' mean diameter in the last frame
   kSigmaDiameterEnd,     // sigma_diameter_end: their standard deviation
   kNoGrowthFraction,     // no_growth_fraction: particles that did not grow over the run
+  kMeanDiameterGrowth,   // mean_diameter_growth: the mean diameter's change over the run
+  kSigmaDiameterChange,  // sigma_diameter_change: the standard deviation's change over it
   kDepositionBelow3cm,   // growth_share_first_3cm: droplet mass absorbed below 0.03 m
   kFluxPeak,             // flux_peak_13cm: the vertical time-mean solids flux's peak at 0.13 m
   kFluxUpwardWidth,      // flux_up_width_13cm: the width of its upward part there
