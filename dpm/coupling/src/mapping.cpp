@@ -269,17 +269,19 @@ void ParticleStencils::distribute_all(Lattice l, double* field,
 #pragma omp single
     {
       // Thread t's planes: from bounds[t] to bounds[t + 1], cut where the count of particles
-      // by their first plane passes t / threads of them.
+      // by their first plane passes t / threads of them (one thread takes them all, uncounted).
       const int planes = dims_[static_cast<std::size_t>(l)][2];
-      std::vector<std::size_t> below(static_cast<std::size_t>(planes) + 1, 0);
-      for (std::size_t p = 0; p < np; ++p)
-        ++below[static_cast<std::size_t>(this->planes(l, p).first) + 1];
-      for (int z = 0; z < planes; ++z) below[z + 1] += below[z];
       bounds.assign(static_cast<std::size_t>(threads) + 1, planes);
       bounds[0] = 0;
-      for (int u = 1, z = 0; u < threads; ++u) {
-        while (z < planes && below[z] * threads < np * u) ++z;
-        bounds[u] = z;
+      if (threads > 1) {
+        std::vector<std::size_t> below(static_cast<std::size_t>(planes) + 1, 0);
+        for (std::size_t p = 0; p < np; ++p)
+          ++below[static_cast<std::size_t>(this->planes(l, p).first) + 1];
+        for (int z = 0; z < planes; ++z) below[z + 1] += below[z];
+        for (int u = 1, z = 0; u < threads; ++u) {
+          while (z < planes && below[z] * threads < np * u) ++z;
+          bounds[u] = z;
+        }
       }
     }
     const int z0 = bounds[t], z1 = bounds[t + 1];
