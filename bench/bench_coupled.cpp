@@ -4,7 +4,7 @@
 //   stretch instead of the scene's; the contacts are the same, only the cost differs)
 //   CASE  case_a  scenes/pseudo2d_case_A.toml  developed 1.5 s, timed 0.1 s (soft spheres)
 //         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets;
-//                 the spout still forming: ~0.8 collisions per particle and flow step)
+//                 the spout still forming: 0.73 collisions per particle and flow step)
 //         g2_5s   scenes/granulator_G2.toml    developed 5 s, timed 0.02 s (the bed fully
 //                 fluidised, ~3 collisions per particle and flow step; made with the validation
 //                 case's --set values, so the checkpoint of a validation run of G2 at 5 s,
@@ -125,8 +125,15 @@ int main(int argc, char** argv) {
   const double timed = argc > 2 ? std::atof(argv[2]) : c->timed;
   const double skin = argc > 3 ? std::atof(argv[3]) : 0;  // m, 0: the scene's
   const std::string cache = std::string("developed_") + c->name + ".checkpoint.h5";
-  // One scene (its duration past any stretch) for the cached state and every timed stretch.
+  // One scene for the cached state and every timed stretch (its duration: 100 s past the
+  // developed state, or the validation case's for g2_5s).
   Scene scene = scene_of(*c);
+  const auto timed_steps = static_cast<std::int64_t>(std::llround(timed / scene.flow_dt));
+  if (timed_steps < 1 || c->developed + timed > scene.duration) {
+    std::fprintf(stderr, "bench_coupled: a stretch of at least one flow step, to at most %g s\n",
+                 scene.duration);
+    return 2;
+  }
   Simulation sim(scene);
   const auto developed_steps =
       static_cast<std::int64_t>(std::llround(c->developed / scene.flow_dt));
@@ -149,7 +156,6 @@ int main(int argc, char** argv) {
       sim.soft_spheres() ? sim.soft_spheres()->counters() : SoftSphereCounters{};
   const HardSphereCounters hard_counted =
       sim.hard_spheres() ? sim.hard_spheres()->counters() : HardSphereCounters{};
-  const auto timed_steps = static_cast<std::int64_t>(std::llround(timed / scene.flow_dt));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.steps() < developed_steps + timed_steps) sim.step();
   const double wall = seconds_since(t0);
@@ -196,8 +202,9 @@ int main(int argc, char** argv) {
         "  hard spheres: %.2f collisions per particle and flow step (%.1f %% of them and of the "
         "wall collisions made elastic by the TC safeguard), %.3g collisions per s of the "
         "particle stage\n",
-        collisions / (steps * static_cast<double>(n)), 100 * elastic / (collisions + walls),
-        collisions / d.particles.seconds);
+        collisions / std::max(1.0, steps * static_cast<double>(n)),
+        100 * elastic / std::max(1.0, collisions + walls),
+        collisions / std::max(1e-9, d.particles.seconds));
   }
   const double anchor = anchor_rate();
   std::printf("  anchor bed %.3g particle-steps/s; coupled / anchor %.3f\n", anchor, rate / anchor);

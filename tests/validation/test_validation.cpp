@@ -336,6 +336,7 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
   ran.case_name = "ran";
   ran.scene_hash = "a";
   ran.stage_seconds = 120, ran.timed_simulated = 0.3;  // 6.667 min per simulated s
+  ran.threads = 2;  // as same-scene's: a run on other threads would not count
   const std::string md = results_markdown(c, {ran}, result_rows(c, {ran}, {"a"}));
   EXPECT_NE(
       md.find("| same-scene |  | 0.6 s | 2 | 0.06667 h (6.667 min per simulated s) | the mean "
@@ -349,9 +350,9 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
   EXPECT_NE(md.find("| unknown |  | 1 s | 2 |  | no estimate | no summary |"), std::string::npos)
       << md;
   EXPECT_EQ(md.find("| ran |  | 0.3 s"), std::string::npos) << md;
-  // 0.06667 h on two threads and 0.1 h on one, which runs beside another: 0.1167 h in all.
+  // 0.06667 h on two threads and 0.1 h on one, which has no other beside it: 0.1667 h.
   EXPECT_NE(md.find("in all 0.1667 h for those with an estimate; 0.1 h of it in cases of one "
-                    "thread, which run two at a time, so about 0.1167 h of the machine"),
+                    "thread, which run two at a time, so about 0.1667 h of the machine"),
             std::string::npos)
       << md;
   expect_refusal("no_source.toml",

@@ -110,13 +110,13 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
 }
 
 // The cases without a complete summary, each with its expected wall time on its threads: from
-// the complete runs of the same scene (their mean wall minutes per simulated second), else from
-// the case's expected_minutes_per_s (a bench's figure), else none. Cases of one thread run two
-// at a time on the two cores (validation/Snakefile, --cores 2), so they count half in the
-// campaign's wall time.
+// the complete runs of the same scene on as many threads (their mean wall minutes per simulated
+// second), else from the case's expected_minutes_per_s (a bench's figure), else none. Cases of
+// one thread run two at a time on the two cores (validation/Snakefile, --cores 2): together
+// they take half their sum, or the longest of them if that is more.
 std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSummary>& summaries) {
   std::string rows;
-  double total_hours = 0, one_thread_hours = 0;
+  double total_hours = 0, one_thread_hours = 0, longest_one_thread = 0;
   for (const Case& c : campaign.cases) {
     const CaseSummary* s = summary_of(summaries, c.name);
     if (s != nullptr && s->status == "complete") continue;
@@ -124,7 +124,9 @@ std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSum
     int runs = 0;
     for (const Case& other : campaign.cases) {
       const CaseSummary* o = summary_of(summaries, other.name);
-      if (other.scene != c.scene || o == nullptr || o->status != "complete") continue;
+      if (other.scene != c.scene || o == nullptr || o->status != "complete" ||
+          o->threads != c.threads)
+        continue;
       const double rate = o->minutes_per_simulated_second();
       if (std::isnan(rate)) continue;
       sum += rate;
@@ -145,7 +147,8 @@ std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSum
     if (!std::isnan(rate)) {
       const double hours = rate * c.simulated / 60;
       total_hours += hours;
-      if (c.threads == 1) one_thread_hours += hours;
+      if (c.threads == 1)
+        one_thread_hours += hours, longest_one_thread = std::max(longest_one_thread, hours);
       wall = num(hours) + " h (" + num(rate) + " min per simulated s)";
     }
     rows += "| " + cell(c.name) + " | " + cell(c.description) + " | " + num(c.simulated) + " s | " +
@@ -156,7 +159,7 @@ std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSum
          "threads (in all " +
          num(total_hours) + " h for those with an estimate; " + num(one_thread_hours) +
          " h of it in cases of one thread, which run two at a time, so about " +
-         num(total_hours - one_thread_hours / 2) +
+         num(total_hours - one_thread_hours + std::max(one_thread_hours / 2, longest_one_thread)) +
          " h of the machine):\n\n| case | what | simulated | threads | expected wall time | "
          "basis | state |\n|---|---|---|---|---|---|---|\n" +
          rows;
