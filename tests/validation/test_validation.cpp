@@ -322,6 +322,9 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
       "[[case]]\nname = \"same-scene\"\nscene = \"" +
       scene +
       "\"\nset = [\"run.duration=0.6 s\"]\n"
+      "[[case]]\nname = \"other-effects\"\nscene = \"" +
+      scene +
+      "\"\nset = [\"run.duration=0.6 s\", \"effects.collisions=hard\"]\n"
       "[[case]]\nname = \"benched\"\nscene = \"" +
       demo +
       "\"\nset = [\"run.duration=2 s\"]\n"
@@ -342,6 +345,10 @@ TEST(ValidationReport, NotRunCasesWithTheirExpectedCost) {
       md.find("| same-scene |  | 0.6 s | 2 | 0.06667 h (6.667 min per simulated s) | the mean "
               "of this scene's 1 complete run | no summary |"),
       std::string::npos)
+      << md;
+  // Another collision model costs otherwise: the soft-sphere run says nothing of it.
+  EXPECT_NE(md.find("| other-effects |  | 0.6 s | 2 |  | no estimate | no summary |"),
+            std::string::npos)
       << md;
   EXPECT_NE(
       md.find("| benched |  | 2 s | 1 | 0.1 h (3 min per simulated s) | a bench | no summary |"),

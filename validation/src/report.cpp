@@ -109,9 +109,22 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
   return out;
 }
 
+// The --set values of a case that choose the effects simulated (effects.collisions=hard, say):
+// runs that differ in them cost differently.
+namespace {
+std::vector<std::string> effect_settings(const Case& c) {
+  std::vector<std::string> e;
+  for (const std::string& s : c.set)
+    if (s.rfind("effects.", 0) == 0) e.push_back(s);
+  std::sort(e.begin(), e.end());
+  return e;
+}
+}  // namespace
+
 // The cases without a complete summary, each with its expected wall time on its threads: from
-// the complete runs of the same scene on as many threads (their mean wall minutes per simulated
-// second), else from the case's expected_minutes_per_s (a bench's figure), else none. Cases of
+// the complete runs of the same scene with the same effects on as many threads (their mean wall
+// minutes per simulated second), else from the case's expected_minutes_per_s (a bench's
+// figure), else none. Cases of
 // one thread run two at a time on the two cores (validation/Snakefile, --cores 2): together
 // they take half their sum, or the longest of them if that is more.
 std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSummary>& summaries) {
@@ -125,7 +138,7 @@ std::string not_run_markdown(const Campaign& campaign, const std::vector<CaseSum
     for (const Case& other : campaign.cases) {
       const CaseSummary* o = summary_of(summaries, other.name);
       if (other.scene != c.scene || o == nullptr || o->status != "complete" ||
-          o->threads != c.threads)
+          o->threads != c.threads || effect_settings(other) != effect_settings(c))
         continue;
       const double rate = o->minutes_per_simulated_second();
       if (std::isnan(rate)) continue;
