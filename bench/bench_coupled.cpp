@@ -6,7 +6,7 @@
 //         g2      scenes/granulator_G2.toml    developed 0.5 s, timed 0.02 s (hard, droplets;
 //                 the spout still forming: 0.73 collisions per particle and flow step)
 //         g2_5s   scenes/granulator_G2.toml    developed 5 s, timed 0.02 s (the bed fully
-//                 fluidised, ~3 collisions per particle and flow step; made with the validation
+//                 fluidised: 2.96 collisions per particle and flow step; made with the validation
 //                 case's --set values, so the checkpoint of a validation run of G2 at 5 s,
 //                 copied to developed_g2_5s.checkpoint.h5, serves as the cached state)
 //         a1      scenes/3d_case_A1.toml       developed 0.6 s, timed 0.01 s (soft, 3-D)
