@@ -230,20 +230,29 @@ ValueAndError sigma_diameter_end(const schema::Group& root, const std::string& p
   return {sd, sd / std::sqrt(2.0 * static_cast<double>(d.size() - 1))};
 }
 
-// The diameters (mm) of the particles in both the first and the last frame (column i is one
-// particle in every frame; radius 0: it left through an open face).
-std::pair<std::vector<double>, std::vector<double>> first_and_last_diameters(
-    const schema::Group& root, const std::string& path) {
+// The radii of the particles in both the first and the last frame (column i is one particle
+// in every frame; radius 0: it left through an open face).
+std::pair<std::vector<double>, std::vector<double>> first_and_last_radii(const schema::Group& root,
+                                                                         const std::string& path) {
   const schema::SeriesView r = radius_frames(root, path, 2);
   const std::vector<double> first = r.read_frame<double>(0);
   const std::vector<double> last = r.read_frame<double>(r.frames() - 1);
   std::vector<double> a, b;
   for (std::size_t i = 0; i < first.size() && i < last.size(); ++i)
-    if (first[i] > 0 && last[i] > 0) a.push_back(2e3 * first[i]), b.push_back(2e3 * last[i]);
+    if (first[i] > 0 && last[i] > 0) a.push_back(first[i]), b.push_back(last[i]);
+  return {a, b};
+}
+
+// Their diameters, mm: at least 2 kSegments particles.
+std::pair<std::vector<double>, std::vector<double>> first_and_last_diameters(
+    const schema::Group& root, const std::string& path) {
+  auto [a, b] = first_and_last_radii(root, path);
   if (a.size() < 2 * kSegments)
     throw InputError(
         path, "/particles/all/radius",
         "expected " + std::to_string(2 * kSegments) + " particles in the first and the last frame");
+  for (double& d : a) d *= 2e3;
+  for (double& d : b) d *= 2e3;
   return {a, b};
 }
 
@@ -275,15 +284,10 @@ ValueAndError sigma_diameter_change(const schema::Group& root, const std::string
 // The share of particles whose radius in the last frame is that of the first (column i is one
 // particle in every frame); binomial uncertainty sqrt(p (1 - p) / N).
 ValueAndError no_growth_fraction(const schema::Group& root, const std::string& path) {
-  const schema::SeriesView r = radius_frames(root, path, 2);
-  const std::vector<double> first = r.read_frame<double>(0);
-  const std::vector<double> last = r.read_frame<double>(r.frames() - 1);
-  double n = 0, same = 0;
-  for (std::size_t i = 0; i < first.size() && i < last.size(); ++i) {
-    if (!(first[i] > 0 && last[i] > 0)) continue;  // left through an open face
-    ++n;
-    if (!(last[i] > first[i])) ++same;
-  }
+  const auto [first, last] = first_and_last_radii(root, path);
+  const auto n = static_cast<double>(first.size());
+  double same = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) same += !(last[i] > first[i]);
   if (n == 0) throw InputError(path, "/particles/all/radius", "no particle stayed in the bed");
   const double p = same / n;
   return {p, std::sqrt(p * (1 - p) / n)};
